@@ -4,3 +4,5 @@
 //! tool produces is derived from those two. See ARCHITECTURE.md for the module map.
 
 pub mod cli;
+pub mod model;
+pub mod sim;

@@ -1,0 +1,180 @@
+//! DR, the random drift of 8.3: DRN + DRB + DRK + DRR + DRM + DRQ, generated sample by sample in SI.
+//!
+//! Each sample is the rate at one sample instant `t = n·Δt` (point samples), with the variances of
+//! IEEE Std 952 Annex C (referred to by 12.11.4.1.2):
+//! - N, angle random walk: white rate noise of variance `N²/Δt` (σ²(τ) = N²/τ);
+//! - B, bias instability: flicker rate noise (see [`super::flicker`]);
+//! - K, rate random walk: `r(n) = r(n−1) + K·√Δt·w(n)`; for point samples the overlapping Allan
+//!   variance is exactly `K²τ/3·(1 + 1/(2m²))` (the small-m correction, derived in
+//!   `tests/sim_noise.rs`);
+//! - R, rate ramp: `R·t` (σ²(τ) = R²τ²/2);
+//! - Q, quantization as white angle noise: an angle error e(n) of variance Q², entering the rate as
+//!   `(e(n) − e(n−1))/Δt` (σ²(τ) = 3Q²/τ²). This is the standard's statistical model of
+//!   quantization; rounding an actual output word is [`super::Quantization::OutputWord`], which is
+//!   the same only for an angle (pulse or whole-angle) output with the residue carried, where the
+//!   rounding error of the accumulated angle is near-uniform with `Q = LSB/√12`;
+//! - Markov (qc, Tc): `x(n) = φ·x(n−1) + σ·√(1 − φ²)·w(n)`, φ = e^(−Δt/Tc), σ² = qc²·Tc/2,
+//!   started from the stationary distribution: the exact discretization for any Δt/Tc, so Tc ≪ Δt
+//!   gives white samples of variance σ² and Tc ≫ the record a nearly constant offset (1 − φ² is
+//!   computed as −expm1(−2Δt/Tc), exact to rounding even when Δt/Tc is 1e-12).
+
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+use super::SimError;
+use super::flicker::{self, Flicker};
+use super::rng::{MAX_MARKOV_TERMS, Stream, generator};
+use crate::model::NoiseCoefficients;
+
+fn normal(rng: &mut ChaCha8Rng) -> f64 {
+    StandardNormal.sample(rng)
+}
+
+struct White {
+    sigma: f64,
+    rng: ChaCha8Rng,
+}
+
+struct RandomWalk {
+    step: f64,
+    value: f64,
+    rng: ChaCha8Rng,
+}
+
+struct WhiteAngle {
+    q: f64,
+    inv_dt: f64,
+    previous: f64,
+    rng: ChaCha8Rng,
+}
+
+struct Markov {
+    phi: f64,
+    drive: f64,
+    value: f64,
+    rng: ChaCha8Rng,
+}
+
+/// The random drift generator of one trial.
+pub struct RandomDrift {
+    white: Option<White>,
+    flicker: Option<Flicker>,
+    walk: Option<RandomWalk>,
+    ramp: f64,
+    angle: Option<WhiteAngle>,
+    markov: Vec<Markov>,
+    dt: f64,
+    /// Index of the next sample (for the ramp's time).
+    index: u64,
+}
+
+impl RandomDrift {
+    /// The generator for `noise` at sample interval `dt` (s) for a record of `samples`, trial `trial`
+    /// of seed `seed`.
+    pub fn new(
+        noise: &NoiseCoefficients,
+        dt: f64,
+        samples: usize,
+        seed: u64,
+        trial: u64,
+    ) -> Result<RandomDrift, SimError> {
+        if noise.markov.len() > MAX_MARKOV_TERMS {
+            return Err(SimError::Invalid {
+                what: "at most 58 Markov noise terms are supported",
+            });
+        }
+        let white = (noise.n > 0.0).then(|| White {
+            sigma: noise.n / dt.sqrt(),
+            rng: generator(seed, trial, Stream::AngleRandomWalk),
+        });
+        let flicker = if noise.b > 0.0 {
+            Some(Flicker::new(
+                noise.b,
+                flicker::filter_length(samples),
+                generator(seed, trial, Stream::BiasInstability),
+            )?)
+        } else {
+            None
+        };
+        let walk = (noise.k > 0.0).then(|| RandomWalk {
+            step: noise.k * dt.sqrt(),
+            value: 0.0,
+            rng: generator(seed, trial, Stream::RateRandomWalk),
+        });
+        let angle = (noise.q > 0.0).then(|| {
+            let mut rng = generator(seed, trial, Stream::Quantization);
+            let previous = noise.q * normal(&mut rng);
+            WhiteAngle {
+                q: noise.q,
+                inv_dt: 1.0 / dt,
+                previous,
+                rng,
+            }
+        });
+        let markov = noise
+            .markov
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| m.qc > 0.0)
+            .map(|(i, m)| {
+                let sigma = m.qc * (m.tc / 2.0).sqrt();
+                let mut rng = generator(seed, trial, Stream::Markov(i));
+                let value = sigma * normal(&mut rng);
+                Markov {
+                    phi: (-dt / m.tc).exp(),
+                    drive: sigma * (-(-2.0 * dt / m.tc).exp_m1()).sqrt(),
+                    value,
+                    rng,
+                }
+            })
+            .collect();
+        Ok(RandomDrift {
+            white,
+            flicker,
+            walk,
+            ramp: noise.r,
+            angle,
+            markov,
+            dt,
+            index: 0,
+        })
+    }
+
+    /// Adds the next `out.len()` samples of DR (rad/s) to `out`.
+    pub fn add_to(&mut self, out: &mut [f64]) -> Result<(), SimError> {
+        if let Some(w) = &mut self.white {
+            for o in out.iter_mut() {
+                *o += w.sigma * normal(&mut w.rng);
+            }
+        }
+        if let Some(f) = &mut self.flicker {
+            f.add_to(out)?;
+        }
+        if let Some(k) = &mut self.walk {
+            for o in out.iter_mut() {
+                k.value += k.step * normal(&mut k.rng);
+                *o += k.value;
+            }
+        }
+        if self.ramp != 0.0 {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o += self.ramp * (self.index + i as u64) as f64 * self.dt;
+            }
+        }
+        if let Some(q) = &mut self.angle {
+            for o in out.iter_mut() {
+                let e = q.q * normal(&mut q.rng);
+                *o += (e - q.previous) * q.inv_dt;
+                q.previous = e;
+            }
+        }
+        for m in &mut self.markov {
+            for o in out.iter_mut() {
+                m.value = m.phi * m.value + m.drive * normal(&mut m.rng);
+                *o += m.value;
+            }
+        }
+        self.index += out.len() as u64;
+        Ok(())
+    }
+}

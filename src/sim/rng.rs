@@ -1,0 +1,57 @@
+//! The portable generator behind every simulated noise term.
+//!
+//! ChaCha8 (rand_chacha), keyed by `SeedableRng::seed_from_u64(seed)` (rand_core expands the u64 to
+//! the 32-byte key with a PCG32 stream, a documented, value-stable algorithm), with one ChaCha
+//! stream (the 64-bit nonce) per trial and noise term: `stream = trial·64 + term`. Each term draws
+//! only from its own stream, in sample order, so a record is the same for any chunk size and any
+//! number of threads, and on any platform: ChaCha is integer arithmetic and the normal deviates come
+//! from rand_distr's ziggurat `StandardNormal`, whose tables are constants and whose only
+//! transcendental calls (`ln`, `exp` in the rare tail and wedge steps) are correctly rounded
+//! on the platforms Rust's std targets in practice.
+
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::SeedableRng;
+
+/// Streams reserved per trial: the fixed terms below plus up to [`MAX_MARKOV_TERMS`] Markov terms.
+const STREAMS_PER_TRIAL: u64 = 64;
+
+/// Most Markov (correlated) noise terms one simulation may carry.
+pub const MAX_MARKOV_TERMS: usize = 58;
+
+/// The noise terms that draw random numbers, each from its own stream.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stream {
+    /// N, white rate noise.
+    AngleRandomWalk,
+    /// B, flicker rate noise.
+    BiasInstability,
+    /// K, rate random walk.
+    RateRandomWalk,
+    /// Q, white angle noise.
+    Quantization,
+    /// The i-th Markov term.
+    Markov(usize),
+}
+
+impl Stream {
+    fn index(self) -> u64 {
+        match self {
+            Stream::AngleRandomWalk => 0,
+            Stream::BiasInstability => 1,
+            Stream::RateRandomWalk => 2,
+            Stream::Quantization => 3,
+            Stream::Markov(i) => 6 + i as u64,
+        }
+    }
+}
+
+/// The generator of one term in one trial.
+pub fn generator(seed: u64, trial: u64, stream: Stream) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(
+        trial
+            .wrapping_mul(STREAMS_PER_TRIAL)
+            .wrapping_add(stream.index()),
+    );
+    rng
+}

@@ -1,0 +1,422 @@
+//! A simulation run: a scene's stimulus through the 8.3 model equation, sample by sample, with the
+//! random drift of one seeded trial.
+
+use super::SimError;
+use super::bandwidth::SecondOrder;
+use super::noise::RandomDrift;
+use super::scene::{Conditions, Scene, Segment, Stimulus};
+use crate::model::{Coefficients, Inputs, OutputType, Term};
+
+/// How quantization enters a simulated record.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantization {
+    /// Only as the Q coefficient's white angle noise (if Q is given): the standard's statistical model.
+    WhiteAngleNoise,
+    /// Also round the output word to whole LSB: a digital rate word is rounded sample by sample
+    /// (its error is a white *rate* error of variance LSB²/12, i.e. angle random walk, not Q); a
+    /// whole-angle or pulse output accumulates the exact angle and emits the whole LSB crossed, the
+    /// residue carried, so the angle error stays within one LSB (this is the case Q = LSB/√12 models).
+    OutputWord,
+}
+
+/// One simulated sample (SI, temperatures in °C).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time from the start of the record (s).
+    pub time_s: f64,
+    /// The indicated rate: the output converted with the nominal scale factor (rad/s).
+    pub rate: f64,
+    /// The raw output (V, LSB, Hz or LSB per interval).
+    pub output: f64,
+    /// The true input rate along the IRA (rad/s).
+    pub true_rate: f64,
+    /// The table rate (rad/s).
+    pub table_rate: f64,
+    /// Temperature (°C).
+    pub temperature_c: f64,
+    /// Specific force along the IRA (m/s²).
+    pub accel_ms2: f64,
+    /// The segment index (0-based).
+    pub segment: u32,
+    /// The misalignment position (0 or 90), where the scene has one.
+    pub position: Option<u16>,
+    /// The table rate direction (`+`, `-`), where the table turns at a constant rate.
+    pub direction: Option<char>,
+}
+
+/// A simulation ready to run: coefficients reduced to the terms the scene excites.
+pub struct Simulation {
+    coefficients: Coefficients,
+    conditions: Conditions,
+    scene: Scene,
+    segments: Vec<(Segment, usize)>,
+    sample_rate: f64,
+    quantization: Quantization,
+    modeled: Vec<Term>,
+    bandwidth: bool,
+    turn_on: bool,
+    harmonics: bool,
+}
+
+/// The stimulus at a few points of every segment, enough to see what it excites (the stimulus is a
+/// sinusoid of the table angle at most, so five points a quarter-segment apart see every non-zero
+/// component unless it vanishes at all of them, which a constant or single-turn motion cannot do).
+fn probes(segments: &[(Segment, usize)], conditions: &Conditions) -> Vec<Stimulus> {
+    let mut out = Vec::new();
+    for (s, _) in segments {
+        for k in 0..5 {
+            out.push(s.stimulus(s.duration * (0.13 + 0.19 * k as f64), conditions));
+        }
+    }
+    out
+}
+
+impl Simulation {
+    /// Builds a simulation of `scene` for a device with `coefficients`, sampled at `sample_rate` Hz.
+    pub fn new(
+        coefficients: &Coefficients,
+        scene: &Scene,
+        conditions: &Conditions,
+        sample_rate: f64,
+        quantization: Quantization,
+    ) -> Result<Simulation, SimError> {
+        coefficients.validate()?;
+        if !(sample_rate.is_finite() && sample_rate > 0.0) {
+            return Err(SimError::SampleRate { found: sample_rate });
+        }
+        if !(conditions.latitude.is_finite()
+            && conditions.gravity.is_finite()
+            && conditions.reference_temperature_c.is_finite()
+            && conditions.temperature_c.is_finite())
+        {
+            return Err(SimError::Invalid {
+                what: "the latitude, gravity and temperatures must be finite",
+            });
+        }
+        if quantization == Quantization::OutputWord {
+            let name = match coefficients.output {
+                OutputType::Analog => Some("analog"),
+                OutputType::Frequency => Some("frequency"),
+                OutputType::Ratiometric { .. } => Some("ratiometric"),
+                OutputType::Rate => Some("ideal rate"),
+                OutputType::Digital | OutputType::WholeAngle { .. } => None,
+            };
+            if let Some(output) = name {
+                return Err(SimError::NoOutputWord { output });
+            }
+        }
+        let segments: Vec<(Segment, usize)> = scene
+            .segments(conditions)?
+            .into_iter()
+            .map(|s| {
+                let n = (s.duration * sample_rate).round() as usize;
+                (s, n)
+            })
+            .collect();
+        if segments.iter().all(|s| s.1 == 0) {
+            return Err(SimError::Empty);
+        }
+        let probe = probes(&segments, conditions);
+        let any = |f: &dyn Fn(&Stimulus) -> bool| probe.iter().any(f);
+        let delta_t = any(&|s| s.temperature_c != conditions.reference_temperature_c);
+        let temperature_rate = any(&|s| s.temperature_rate != 0.0);
+        let accel = |i: usize| any(&|s| s.acceleration[i] != 0.0);
+        let rate_x = any(&|s| s.omega[1] != 0.0);
+        let rate_y = any(&|s| s.omega[2] != 0.0);
+        let rate_i = any(&|s| s.omega[0] != 0.0);
+
+        let mut c = coefficients.clone();
+        let mut modeled = vec![Term::InputRate];
+        let keep = |given: bool, excited: bool, term: Term, modeled: &mut Vec<Term>| {
+            let on = given && excited;
+            if on {
+                modeled.push(term);
+            }
+            on
+        };
+        if !keep(
+            c.misalignment_y != 0.0,
+            rate_x,
+            Term::CrossAxisX,
+            &mut modeled,
+        ) {
+            c.misalignment_y = 0.0;
+        }
+        if !keep(
+            c.misalignment_x != 0.0,
+            rate_y,
+            Term::CrossAxisY,
+            &mut modeled,
+        ) {
+            c.misalignment_x = 0.0;
+        }
+        keep(c.bias != 0.0, true, Term::Bias, &mut modeled);
+        let harmonics = keep(
+            !c.bias_harmonics.is_empty() && matches!(c.output, OutputType::WholeAngle { .. }),
+            rate_i,
+            Term::BiasHarmonics,
+            &mut modeled,
+        );
+        if !harmonics {
+            c.bias_harmonics.clear();
+        }
+        keep(!c.noise.is_empty(), true, Term::RandomDrift, &mut modeled);
+        if !keep(
+            c.drift_temperature != 0.0,
+            delta_t,
+            Term::Temperature,
+            &mut modeled,
+        ) {
+            c.drift_temperature = 0.0;
+        }
+        // No scene imposes a temperature gradient or vibration: those terms are never excited.
+        c.drift_temperature_gradient = 0.0;
+        c.vibration = Default::default();
+        if !keep(
+            c.drift_temperature_rate != 0.0,
+            temperature_rate,
+            Term::TemperatureRate,
+            &mut modeled,
+        ) {
+            c.drift_temperature_rate = 0.0;
+        }
+        for (i, (da, sa)) in c
+            .drift_acceleration
+            .iter_mut()
+            .zip(c.scale_factor_acceleration.iter_mut())
+            .enumerate()
+        {
+            if !accel(i) {
+                *da = 0.0;
+                *sa = 0.0;
+            }
+        }
+        keep(
+            c.drift_acceleration.iter().any(|v| *v != 0.0),
+            true,
+            Term::Acceleration,
+            &mut modeled,
+        );
+        let turn_on = keep(
+            c.turn_on.is_some(),
+            matches!(scene, Scene::TurnOn { .. }),
+            Term::TurnOn,
+            &mut modeled,
+        );
+        // The scale factor terms multiply the input: excited when there is any input rate.
+        keep(
+            c.scale_factor_error != 0.0,
+            true,
+            Term::ScaleFactorError,
+            &mut modeled,
+        );
+        if !keep(
+            c.scale_factor_temperature != 0.0,
+            delta_t,
+            Term::ScaleFactorTemperature,
+            &mut modeled,
+        ) {
+            c.scale_factor_temperature = 0.0;
+        }
+        keep(
+            c.scale_factor_acceleration.iter().any(|v| *v != 0.0),
+            true,
+            Term::ScaleFactorAcceleration,
+            &mut modeled,
+        );
+        // Asymmetry and nonlinearity are measured by rate-table tests; a static run's earth rate
+        // would not show them.
+        let rate_table = matches!(
+            scene,
+            Scene::ScaleFactor { .. }
+                | Scene::Misalignment { .. }
+                | Scene::TurnOn { .. }
+                | Scene::TransferFunction { .. }
+        );
+        if !keep(
+            c.scale_factor_asymmetry != 0.0,
+            rate_table,
+            Term::ScaleFactorAsymmetry,
+            &mut modeled,
+        ) {
+            c.scale_factor_asymmetry = 0.0;
+        }
+        if !keep(
+            c.scale_factor_nonlinearity != 0.0,
+            rate_table,
+            Term::ScaleFactorNonlinearity,
+            &mut modeled,
+        ) {
+            c.scale_factor_nonlinearity = 0.0;
+        }
+        let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
+        Ok(Simulation {
+            coefficients: c,
+            conditions: conditions.clone(),
+            scene: scene.clone(),
+            segments,
+            sample_rate,
+            quantization,
+            modeled,
+            bandwidth,
+            turn_on,
+            harmonics,
+        })
+    }
+
+    /// The terms of 8.3 this simulation models, in the order of 8.3.
+    pub fn modeled(&self) -> &[Term] {
+        &self.modeled
+    }
+
+    /// True when the bandwidth model (12.15) is applied to the input.
+    pub fn models_bandwidth(&self) -> bool {
+        self.bandwidth
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The coefficients actually used (the given ones with unexcited terms removed).
+    pub fn coefficients(&self) -> &Coefficients {
+        &self.coefficients
+    }
+
+    /// The number of samples: the sum over segments of round(duration × sample rate).
+    pub fn samples(&self) -> usize {
+        self.segments.iter().map(|s| s.1).sum()
+    }
+
+    /// Runs trial `trial` of seed `seed`, handing the samples to `sink` in chunks of at most
+    /// `chunk` samples, in order. The record does not depend on `chunk`.
+    pub fn run<E>(
+        &self,
+        seed: u64,
+        trial: u64,
+        chunk: usize,
+        mut sink: impl FnMut(&[Sample]) -> Result<(), E>,
+    ) -> Result<(), RunError<E>> {
+        let chunk = chunk.max(1);
+        let dt = 1.0 / self.sample_rate;
+        let c = &self.coefficients;
+        let mut drift =
+            RandomDrift::new(&c.noise, dt, self.samples(), seed, trial).map_err(RunError::Sim)?;
+        let mut dr = vec![0.0; chunk];
+        let mut out: Vec<Sample> = Vec::with_capacity(chunk);
+        let mut global = 0usize;
+        let mut carried_total = 0.0f64;
+        let mut emitted_total = 0.0f64;
+        let mut pickoff = 0.0f64;
+        let mut filter: Option<SecondOrder> = None;
+        // The simulated supply of a ratiometric output is at its reference voltage: no Part II scene
+        // varies it.
+        let mut x = Inputs {
+            supply_voltage: match c.output {
+                OutputType::Ratiometric {
+                    reference_voltage, ..
+                } => Some(reference_voltage),
+                _ => None,
+            },
+            ..Inputs::default()
+        };
+        for (index, (segment, n)) in self.segments.iter().enumerate() {
+            let constant = segment
+                .is_constant()
+                .then(|| segment.stimulus(0.0, &self.conditions));
+            let mut i = 0usize;
+            while i < *n {
+                let take = chunk.min(n - i);
+                dr[..take].iter_mut().for_each(|v| *v = 0.0);
+                drift.add_to(&mut dr[..take]).map_err(RunError::Sim)?;
+                out.clear();
+                for (k, random) in dr[..take].iter().enumerate() {
+                    let local = (i + k) as f64 * dt;
+                    let s = constant.unwrap_or_else(|| segment.stimulus(local, &self.conditions));
+                    let time_s = (global + k) as f64 * dt;
+                    x.omega = s.omega;
+                    x.acceleration = s.acceleration;
+                    x.delta_temperature = s.temperature_c - self.conditions.reference_temperature_c;
+                    x.temperature_rate = s.temperature_rate;
+                    x.random_drift = *random;
+                    x.pickoff_angle = pickoff;
+                    if self.harmonics {
+                        pickoff += s.omega[0] * dt;
+                    }
+                    if let (true, Some(bw)) = (self.bandwidth, &c.bandwidth) {
+                        let next = segment.stimulus(local + dt, &self.conditions).omega[0];
+                        let f = filter.get_or_insert_with(|| SecondOrder::new(bw, dt, s.omega[0]));
+                        x.omega[0] = f.output();
+                        f.step(s.omega[0], next);
+                    }
+                    let mut powered = true;
+                    if let (true, Some(t)) = (self.turn_on, &c.turn_on) {
+                        powered = time_s >= t.turn_on_time;
+                        x.turn_on_drift =
+                            t.bias_step * (-(time_s - t.turn_on_time) / t.time_constant).exp();
+                    }
+                    let mut output = if powered {
+                        c.output(&x).map_err(|e| RunError::Sim(e.into()))?
+                    } else {
+                        0.0
+                    };
+                    if self.quantization == Quantization::OutputWord {
+                        output = match c.output {
+                            OutputType::WholeAngle { .. } => {
+                                carried_total += output;
+                                let total = carried_total.round();
+                                let word = total - emitted_total;
+                                emitted_total = total;
+                                word
+                            }
+                            _ => output.round(),
+                        };
+                    }
+                    let rate = c
+                        .indicated_rate(output, &x)
+                        .map_err(|e| RunError::Sim(e.into()))?;
+                    out.push(Sample {
+                        time_s,
+                        rate,
+                        output,
+                        true_rate: s.omega[0],
+                        table_rate: s.table_rate,
+                        temperature_c: s.temperature_c,
+                        accel_ms2: s.acceleration[0],
+                        segment: index as u32,
+                        position: segment.position,
+                        direction: segment.direction(),
+                    });
+                }
+                sink(&out).map_err(RunError::Sink)?;
+                i += take;
+                global += take;
+            }
+        }
+        Ok(())
+    }
+
+    /// The indicated rates (rad/s) of trial `trial` of seed `seed`.
+    pub fn rates(&self, seed: u64, trial: u64) -> Result<Vec<f64>, SimError> {
+        let mut rates = Vec::with_capacity(self.samples());
+        self.run(seed, trial, 4096, |chunk| {
+            rates.extend(chunk.iter().map(|s| s.rate));
+            Ok::<(), std::convert::Infallible>(())
+        })
+        .map_err(|e| match e {
+            RunError::Sim(e) => e,
+            RunError::Sink(never) => match never {},
+        })?;
+        Ok(rates)
+    }
+}
+
+/// A failure of a run: the simulation's own, or the sink's.
+#[derive(Debug)]
+pub enum RunError<E> {
+    /// The simulation failed.
+    Sim(SimError),
+    /// The sink failed (e.g. a write error).
+    Sink(E),
+}
