@@ -3,4 +3,5 @@
 //! The standard is data (`standard`), the writer's specification is typed (`spec`), and everything the
 //! tool produces is derived from those two. See ARCHITECTURE.md for the module map.
 
+pub mod analysis;
 pub mod cli;

@@ -1,0 +1,379 @@
+//! 12.11.4.1.2 b) The overlapping Allan variance of the random drift, formed from the integrated angle
+//! θ_k = T0 · Σ_{i<k} Ω_i (θ_0 = 0, k = 0…M) at cluster times τ = n·T0 for n < (M − 1)/2:
+//!
+//! σ²(τ) = Σ_{k=0}^{M−2n} (θ_{k+2n} − 2θ_{k+n} + θ_k)² / (2 τ² (M + 1 − 2n)).
+//!
+//! The sum has M + 1 − 2n terms (the `terms` of each point). The second difference of θ equals
+//! T0 · (S_B − S_A), the difference of two adjacent window sums of n rate samples, so the variance is
+//! computed from rate sums without forming θ: σ² = Σ (S_B − S_A)² / (2 n² (M + 1 − 2n)).
+//!
+//! # Numerics
+//! A constant rate does not change σ², so the samples are centred first (on the first sample, then on
+//! the compensated mean of the differences): a bias a million times the noise leaves exact differences,
+//! and a constant record gives exact zeros. Running sums are never carried across the record: the record
+//! is cut into blocks of [`BLOCK`] samples with compensated checkpoint sums at block starts, and every
+//! window sum is rebuilt from its nearest checkpoint, so rounding does not accumulate with M. Memory is
+//! the input plus M / [`BLOCK`] checkpoints (no copy of the record), so 1e8 f32 samples need 400 MB.
+//!
+//! # Cost
+//! M operations per τ; blocks run in parallel with rayon, and their partial sums are added in block
+//! order, so the result is the same for any number of threads.
+
+use std::fmt;
+
+use rayon::prelude::*;
+
+use super::Sample;
+use super::compensated::{CompensatedSum, two_sum};
+
+/// Samples per block: the unit of work and the checkpoint spacing (a power of two, so octave cluster
+/// sizes of at least one block start their windows on checkpoints).
+pub const BLOCK: usize = 4096;
+/// Cluster sizes with 2n ≤ this share one rebuilt window per block.
+const SMALL_SPAN: usize = 2 * BLOCK;
+/// Cluster sizes evaluated per parallel pass (bounds the memory of per-block partial sums).
+const TAU_BATCH: usize = 64;
+
+/// Which cluster times τ = n·T0 to evaluate.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TauSet {
+    /// n = 1, 2, 4, 8, … while n < (M − 1)/2.
+    Octave,
+    /// Every n = 1, 2, 3, … with n < (M − 1)/2 (cost M²/2: for short records).
+    All,
+    /// The listed cluster times in seconds; each must be a whole number of sample intervals.
+    Seconds(Vec<f64>),
+}
+
+/// One point of the Allan variance curve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AllanPoint {
+    /// Cluster size n (samples per cluster).
+    pub n: usize,
+    /// Cluster time τ = n·T0 in s.
+    pub tau: f64,
+    /// σ²(τ) in (rad/s)² when the samples are in rad/s.
+    pub avar: f64,
+    /// Number of second differences averaged, M + 1 − 2n.
+    pub terms: usize,
+}
+
+impl AllanPoint {
+    /// The Allan deviation σ(τ).
+    pub fn adev(&self) -> f64 {
+        self.avar.sqrt()
+    }
+}
+
+/// The overlapping Allan variance of a record.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AllanVariance {
+    /// Number of rate samples M.
+    pub samples: usize,
+    /// Sample interval T0 in s.
+    pub tau0: f64,
+    /// The points in increasing τ.
+    pub points: Vec<AllanPoint>,
+}
+
+/// Why an Allan variance could not be formed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AllanError {
+    /// The record has no samples.
+    Empty,
+    /// The record is too short for any cluster time (n = 1 needs M ≥ 4).
+    TooFewSamples { found: usize, minimum: usize },
+    /// A sample is NaN or infinite.
+    NonFinite { index: usize },
+    /// The sample interval is not a positive finite number.
+    BadSampleInterval { tau0: f64 },
+    /// A requested τ is not a whole number of sample intervals.
+    TauNotMultiple { tau: f64, tau0: f64 },
+    /// A requested τ is outside (0, (M − 1)/2 · T0).
+    TauOutOfRange { tau: f64, max_tau: f64 },
+}
+
+impl fmt::Display for AllanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AllanError::Empty => write!(f, "the record is empty: an Allan variance needs samples"),
+            AllanError::TooFewSamples { found, minimum } => write!(
+                f,
+                "the record has {found} sample(s); an Allan variance needs at least {minimum} (12.11.4.1.2 b) n < (M-1)/2)"
+            ),
+            AllanError::NonFinite { index } => {
+                write!(f, "sample {index} is not a finite number")
+            }
+            AllanError::BadSampleInterval { tau0 } => {
+                write!(
+                    f,
+                    "the sample interval {tau0} s is not a positive finite number"
+                )
+            }
+            AllanError::TauNotMultiple { tau, tau0 } => write!(
+                f,
+                "tau = {tau} s is not a whole number of sample intervals ({tau0} s)"
+            ),
+            AllanError::TauOutOfRange { tau, max_tau } => write!(
+                f,
+                "tau = {tau} s is outside the usable range: it must be positive and below (M-1)/2 sample intervals = {max_tau} s"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for AllanError {}
+
+/// The largest cluster size allowed by 12.11.4.1.2 b): the largest n with n < (M − 1)/2.
+pub fn max_cluster_size(samples: usize) -> usize {
+    // n < (M-1)/2  <=>  2n < M-1  <=>  2n <= M-2
+    samples.saturating_sub(2) / 2
+}
+
+/// Checks a record: not empty, finite, long enough for n = 1.
+pub(crate) fn check_record<T: Sample>(rate: &[T]) -> Result<(), AllanError> {
+    if rate.is_empty() {
+        return Err(AllanError::Empty);
+    }
+    if let Some(index) = rate.iter().position(|v| !v.to_f64().is_finite()) {
+        return Err(AllanError::NonFinite { index });
+    }
+    if max_cluster_size(rate.len()) == 0 {
+        return Err(AllanError::TooFewSamples {
+            found: rate.len(),
+            minimum: 4,
+        });
+    }
+    Ok(())
+}
+
+/// Resolves a τ set to cluster sizes (increasing, without repeats).
+pub fn cluster_sizes(samples: usize, tau0: f64, taus: &TauSet) -> Result<Vec<usize>, AllanError> {
+    if !(tau0.is_finite() && tau0 > 0.0) {
+        return Err(AllanError::BadSampleInterval { tau0 });
+    }
+    let max_n = max_cluster_size(samples);
+    let mut ns = match taus {
+        TauSet::Octave => std::iter::successors(Some(1usize), |n| n.checked_mul(2))
+            .take_while(|&n| n <= max_n)
+            .collect(),
+        TauSet::All => (1..=max_n).collect(),
+        TauSet::Seconds(list) => {
+            let mut ns = Vec::with_capacity(list.len());
+            for &tau in list {
+                let max_tau = max_n as f64 * tau0;
+                if !(tau.is_finite() && tau > 0.0) {
+                    return Err(AllanError::TauOutOfRange { tau, max_tau });
+                }
+                let n = (tau / tau0).round();
+                // a τ typed in decimal seconds is a multiple of T0 to within a few ulps of the ratio
+                if (n * tau0 - tau).abs() > 1e-9 * tau {
+                    return Err(AllanError::TauNotMultiple { tau, tau0 });
+                }
+                if n < 1.0 || n > max_n as f64 {
+                    return Err(AllanError::TauOutOfRange { tau, max_tau });
+                }
+                ns.push(n as usize);
+            }
+            ns
+        }
+    };
+    ns.sort_unstable();
+    ns.dedup();
+    Ok(ns)
+}
+
+/// 12.11.4.1.2 b) The overlapping Allan variance of rate samples `rate` taken every `tau0` seconds.
+pub fn overlapping_allan_variance<T: Sample>(
+    rate: &[T],
+    tau0: f64,
+    taus: &TauSet,
+) -> Result<AllanVariance, AllanError> {
+    check_record(rate)?;
+    let ns = cluster_sizes(rate.len(), tau0, taus)?;
+    let record = Centred::new(rate);
+    let m = rate.len();
+    let mut points = Vec::with_capacity(ns.len());
+    for batch in ns.chunks(TAU_BATCH) {
+        let sums = record.sums_of_squared_differences(batch);
+        for (&n, s) in batch.iter().zip(sums) {
+            let terms = m + 1 - 2 * n;
+            points.push(AllanPoint {
+                n,
+                tau: n as f64 * tau0,
+                avar: s / (2.0 * (n as f64) * (n as f64) * terms as f64),
+                terms,
+            });
+        }
+    }
+    Ok(AllanVariance {
+        samples: m,
+        tau0,
+        points,
+    })
+}
+
+/// A record centred on a constant, with compensated checkpoint sums P(b·BLOCK) = Σ_{i<b·BLOCK} y_i.
+struct Centred<'a, T> {
+    rate: &'a [T],
+    first: f64,
+    offset: f64,
+    checkpoints: Vec<(f64, f64)>,
+}
+
+impl<'a, T: Sample> Centred<'a, T> {
+    fn new(rate: &'a [T]) -> Self {
+        let first = rate[0].to_f64();
+        let offset =
+            super::compensated::sum(rate.iter().map(|v| v.to_f64() - first)) / rate.len() as f64;
+        let mut record = Centred {
+            rate,
+            first,
+            offset,
+            checkpoints: Vec::with_capacity(rate.len() / BLOCK + 2),
+        };
+        let mut acc = CompensatedSum::default();
+        record.checkpoints.push((0.0, 0.0));
+        for (b, chunk) in rate.chunks(BLOCK).enumerate() {
+            let base = b * BLOCK;
+            for i in 0..chunk.len() {
+                acc.add(record.y(base + i));
+            }
+            record.checkpoints.push(acc.pair());
+        }
+        record
+    }
+
+    #[inline]
+    fn y(&self, i: usize) -> f64 {
+        (self.rate[i].to_f64() - self.first) - self.offset
+    }
+
+    /// Fills `out[j] = Σ_{i=start}^{start+j−1} y_i` for j = 0…len (so `out.len() == len + 1`).
+    fn local_sums(&self, start: usize, len: usize, out: &mut Vec<f64>) {
+        out.clear();
+        out.reserve(len + 1);
+        let mut s = 0.0;
+        out.push(s);
+        for i in start..start + len {
+            s += self.y(i);
+            out.push(s);
+        }
+    }
+
+    /// Σ_k (S_B − S_A)² for each cluster size of `ns`, over k = 0…M−2n.
+    fn sums_of_squared_differences(&self, ns: &[usize]) -> Vec<f64> {
+        let m = self.rate.len();
+        let blocks = m.div_ceil(BLOCK);
+        let partials: Vec<Vec<f64>> = (0..blocks)
+            .into_par_iter()
+            .map(|b| self.block_sums(b, ns))
+            .collect();
+        (0..ns.len())
+            .map(|t| {
+                let mut acc = CompensatedSum::default();
+                for p in &partials {
+                    acc.add(p[t]);
+                }
+                acc.value()
+            })
+            .collect()
+    }
+
+    /// The contributions of the second differences starting in block `b`.
+    fn block_sums(&self, b: usize, ns: &[usize]) -> Vec<f64> {
+        let m = self.rate.len();
+        let k0 = b * BLOCK;
+        let mut out = vec![0.0; ns.len()];
+        let count = |n: usize| (m + 1 - 2 * n).saturating_sub(k0).min(BLOCK);
+        // small clusters: one local prefix sum from k0 serves all of them, offsets cancel exactly
+        let small_max = ns
+            .iter()
+            .copied()
+            .filter(|&n| 2 * n <= SMALL_SPAN && count(n) > 0)
+            .max();
+        let mut q = Vec::new();
+        if let Some(nmax) = small_max {
+            let len = (BLOCK - 1 + 2 * nmax).min(m - k0);
+            self.local_sums(k0, len, &mut q);
+        }
+        let mut w = [Vec::new(), Vec::new(), Vec::new()];
+        for (slot, &n) in out.iter_mut().zip(ns) {
+            let c = count(n);
+            if c == 0 {
+                continue;
+            }
+            *slot = if 2 * n <= SMALL_SPAN {
+                sum_sq(c, |j| (q[j + 2 * n] - q[j + n]) - (q[j + n] - q[j]))
+            } else {
+                // three windows starting at k0, k0+n, k0+2n, each rebuilt from its own checkpoint:
+                // P(s+j) = C(s/BLOCK) + w(s mod BLOCK + j)
+                let mut base = [0usize; 3];
+                let mut cp = [(0.0, 0.0); 3];
+                for t in 0..3 {
+                    let s = k0 + t * n;
+                    let cb = s / BLOCK;
+                    base[t] = s % BLOCK;
+                    cp[t] = self.checkpoints[cb];
+                    self.local_sums(cb * BLOCK, base[t] + c - 1, &mut w[t]);
+                }
+                // C2 − 2C1 + C0 in double-double
+                let mut cc = CompensatedSum::default();
+                for (v, f) in [(cp[2], 1.0), (cp[1], -2.0), (cp[0], 1.0)] {
+                    cc.add(f * v.0);
+                    cc.add(f * v.1);
+                }
+                let c_comb = cc.value();
+                let (w0, w1, w2) = (&w[0][base[0]..], &w[1][base[1]..], &w[2][base[2]..]);
+                sum_sq(c, |j| c_comb + ((w2[j] - w1[j]) - (w1[j] - w0[j])))
+            };
+        }
+        out
+    }
+}
+
+/// Σ_{j<count} d(j)², with four accumulators (vectorizable, and pairwise-like accuracy for a block).
+#[inline]
+fn sum_sq(count: usize, d: impl Fn(usize) -> f64) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let full = count / 4 * 4;
+    let mut j = 0;
+    while j < full {
+        for (l, a) in acc.iter_mut().enumerate() {
+            let v = d(j + l);
+            *a = v.mul_add(v, *a);
+        }
+        j += 4;
+    }
+    for jj in full..count {
+        let v = d(jj);
+        acc[0] = v.mul_add(v, acc[0]);
+    }
+    let (s01, e01) = two_sum(acc[0], acc[1]);
+    let (s23, e23) = two_sum(acc[2], acc[3]);
+    s01 + s23 + (e01 + e23)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn octave_sizes_stop_below_half_record() {
+        // M = 20: n < 9.5, so n = 1, 2, 4, 8
+        assert_eq!(
+            cluster_sizes(20, 1.0, &TauSet::Octave).unwrap(),
+            vec![1, 2, 4, 8]
+        );
+        assert_eq!(max_cluster_size(20), 9);
+        assert_eq!(max_cluster_size(21), 9); // n < 10
+    }
+
+    #[test]
+    fn explicit_tau_must_be_a_multiple() {
+        let e = cluster_sizes(1000, 0.01, &TauSet::Seconds(vec![0.015])).unwrap_err();
+        assert!(matches!(e, AllanError::TauNotMultiple { .. }));
+        let ok = cluster_sizes(1000, 0.01, &TauSet::Seconds(vec![0.03, 0.01])).unwrap();
+        assert_eq!(ok, vec![1, 3]);
+    }
+}

@@ -1,0 +1,221 @@
+//! 12.11.4.1.2 b) The random drift coefficients N, B, K, R, Q fitted to the Allan variance
+//!
+//! σ²(τ) = N²/τ + (2 ln 2/π)·B² + K²·τ/3 + R²·τ²/2 + 3·Q²/τ²
+//!
+//! (the standard form of IEEE Std 952 Annex C; in SI: τ in s, N in rad/√s, B in rad/s, K in rad/s^(3/2),
+//! R in rad/s², Q in rad).
+//!
+//! The model is linear in the squares c = (N², B², K², R², Q²) ≥ 0. Each row is weighted by
+//! √(ν/2)/σ̂², the inverse relative standard error of the estimate, so the fit minimizes relative misfit
+//! in units of each point's own uncertainty. Columns are scaled to unit norm before the solve (their
+//! raw norms span τ⁻² to τ², 20 orders of magnitude over a typical curve), and each least-squares
+//! subproblem is solved by Householder QR. Non-negativity: with five unknowns the exact NNLS optimum is
+//! found by trying every support set — the optimum is the unconstrained solution on its own support, so
+//! the best feasible support solution is the NNLS solution.
+//!
+//! The EDF of each point depends on the noise that dominates it, which the fit tells: a first fit uses
+//! angle-random-walk EDFs, a second uses the EDF of each point's dominant fitted term.
+//!
+//! The read-off values are the classic graphical estimates: the line of each term's slope that touches
+//! the curve from below, e.g. N = min_τ σ(τ)·√τ (its value at τ = 1 in the time unit), B = min σ/0.664.
+//! Each is an upper bound of the fitted value and equals it where that term dominates.
+
+use std::f64::consts::{LN_2, PI};
+use std::fmt;
+
+use nalgebra::{DMatrix, DVector};
+
+use super::allan::AllanVariance;
+use super::confidence::{NoiseType, edf};
+
+/// The five random drift coefficients, in SI.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriftCoefficients {
+    /// N, angle random walk, rad/√s.
+    pub n: f64,
+    /// B, bias instability, rad/s.
+    pub b: f64,
+    /// K, rate random walk, rad/s^(3/2).
+    pub k: f64,
+    /// R, rate ramp, rad/s².
+    pub r: f64,
+    /// Q, quantization, rad.
+    pub q: f64,
+}
+
+/// The noise types in the order of the coefficient vector.
+const TERMS: [NoiseType; 5] = [
+    NoiseType::AngleRandomWalk,
+    NoiseType::BiasInstability,
+    NoiseType::RateRandomWalk,
+    NoiseType::RateRamp,
+    NoiseType::Quantization,
+];
+
+/// The flicker plateau factor 2 ln 2 / π (σ = 0.664·B).
+pub const FLICKER_FACTOR: f64 = 2.0 * LN_2 / PI;
+
+/// The basis function of each term at τ: σ²(τ) = Σ c_j f_j(τ).
+fn basis(tau: f64) -> [f64; 5] {
+    [
+        1.0 / tau,
+        FLICKER_FACTOR,
+        tau / 3.0,
+        tau * tau / 2.0,
+        3.0 / (tau * tau),
+    ]
+}
+
+impl DriftCoefficients {
+    fn squares(&self) -> [f64; 5] {
+        [self.n, self.b, self.k, self.r, self.q].map(|v| v * v)
+    }
+
+    fn from_squares(c: [f64; 5]) -> Self {
+        let [n, b, k, r, q] = c.map(f64::sqrt);
+        DriftCoefficients { n, b, k, r, q }
+    }
+
+    /// The model Allan variance σ²(τ).
+    pub fn avar(&self, tau: f64) -> f64 {
+        basis(tau)
+            .iter()
+            .zip(self.squares())
+            .map(|(f, c)| f * c)
+            .sum()
+    }
+
+    /// The term that contributes most at τ (it sets the EDF of that point).
+    pub fn dominant(&self, tau: f64) -> NoiseType {
+        let f = basis(tau);
+        let c = self.squares();
+        let mut best = 0;
+        for j in 1..5 {
+            if f[j] * c[j] > f[best] * c[best] {
+                best = j;
+            }
+        }
+        TERMS[best]
+    }
+}
+
+/// The fit result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseFit {
+    /// Weighted non-negative least-squares coefficients.
+    pub fit: DriftCoefficients,
+    /// Graphical read-off values (upper bounds), for the cross-check.
+    pub read_off: DriftCoefficients,
+    /// The dominant term at each point of the curve.
+    pub dominant: Vec<NoiseType>,
+    /// The EDF used for each point.
+    pub edf: Vec<f64>,
+}
+
+/// Why the coefficients could not be fitted.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FitError {
+    /// The curve has no point with a positive variance (a constant record).
+    NoVariance,
+}
+
+impl fmt::Display for FitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FitError::NoVariance => write!(
+                f,
+                "the Allan variance is zero at every tau: there is no random drift to fit"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for FitError {}
+
+/// Fits N, B, K, R, Q to an Allan variance curve; points with zero variance carry no information and
+/// are left out of the fit.
+pub fn fit_drift_coefficients(avar: &AllanVariance) -> Result<NoiseFit, FitError> {
+    let pts: Vec<_> = avar.points.iter().filter(|p| p.avar > 0.0).collect();
+    if pts.is_empty() {
+        return Err(FitError::NoVariance);
+    }
+    let first_edf: Vec<f64> = pts
+        .iter()
+        .map(|p| edf(NoiseType::AngleRandomWalk, avar.samples, p.n))
+        .collect();
+    let first = weighted_nnls(&pts, &first_edf);
+    let second_edf: Vec<f64> = pts
+        .iter()
+        .map(|p| edf(first.dominant(p.tau), avar.samples, p.n))
+        .collect();
+    let fit = weighted_nnls(&pts, &second_edf);
+    let dominant: Vec<NoiseType> = avar.points.iter().map(|p| fit.dominant(p.tau)).collect();
+    let edfs = avar
+        .points
+        .iter()
+        .zip(&dominant)
+        .map(|(p, &d)| edf(d, avar.samples, p.n))
+        .collect();
+    Ok(NoiseFit {
+        fit,
+        read_off: read_off(avar),
+        dominant,
+        edf: edfs,
+    })
+}
+
+fn weighted_nnls(pts: &[&super::allan::AllanPoint], edfs: &[f64]) -> DriftCoefficients {
+    let rows = pts.len();
+    let mut a = DMatrix::<f64>::zeros(rows, 5);
+    let mut y = DVector::<f64>::zeros(rows);
+    for (i, (p, &nu)) in pts.iter().zip(edfs).enumerate() {
+        let w = (nu / 2.0).sqrt() / p.avar;
+        for (j, f) in basis(p.tau).iter().enumerate() {
+            a[(i, j)] = w * f;
+        }
+        y[i] = w * p.avar;
+    }
+    let scale: Vec<f64> = (0..5).map(|j| a.column(j).norm()).collect();
+    for (j, s) in scale.iter().enumerate() {
+        a.column_mut(j).unscale_mut(*s);
+    }
+    let mut best: Option<(f64, [f64; 5])> = None;
+    for support in 1u32..32 {
+        let cols: Vec<usize> = (0..5).filter(|j| support & (1 << j) != 0).collect();
+        if cols.len() > rows {
+            continue;
+        }
+        let sub = a.select_columns(&cols);
+        let qr = sub.clone().qr();
+        let qty = qr.q().transpose() * &y;
+        let Some(x) = qr.r().solve_upper_triangular(&qty) else {
+            continue;
+        };
+        if x.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+            continue;
+        }
+        let resid = (&sub * &x - &y).norm_squared();
+        if best.is_none_or(|(r, _)| resid < r) {
+            let mut c = [0.0; 5];
+            for (xi, &j) in x.iter().zip(&cols) {
+                c[j] = xi / scale[j];
+            }
+            best = Some((resid, c));
+        }
+    }
+    // the one-column supports of positive data always give a feasible solution
+    let (_, c) = best.unwrap_or((0.0, [0.0; 5]));
+    DriftCoefficients::from_squares(c)
+}
+
+/// The graphical read-off: for each term alone, the largest coefficient whose curve stays below the
+/// measured one.
+fn read_off(avar: &AllanVariance) -> DriftCoefficients {
+    let mut c = [f64::INFINITY; 5];
+    for p in &avar.points {
+        for (cj, f) in c.iter_mut().zip(basis(p.tau)) {
+            *cj = cj.min(p.avar / f);
+        }
+    }
+    DriftCoefficients::from_squares(c.map(|v| if v.is_finite() { v } else { 0.0 }))
+}
