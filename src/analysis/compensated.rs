@@ -11,6 +11,13 @@ pub(crate) fn two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, e)
 }
 
+/// TwoProduct with a fused multiply-add: `a · b = p + e` exactly.
+#[inline]
+pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
 /// A running sum carried as an unevaluated pair `hi + lo` (Neumaier/Ogita–Rump–Oishi Sum2): the result
 /// is as accurate as if computed in twice the working precision, then rounded.
 #[derive(Clone, Copy, Debug, Default)]
@@ -25,6 +32,14 @@ impl CompensatedSum {
         let (s, e) = two_sum(self.hi, v);
         self.hi = s;
         self.lo += e;
+    }
+
+    /// Adds the exact product `a · b` (Ogita–Rump–Oishi Dot2).
+    #[inline]
+    pub(crate) fn add_product(&mut self, a: f64, b: f64) {
+        let (p, ep) = two_prod(a, b);
+        self.add(p);
+        self.lo += ep;
     }
 
     #[inline]
@@ -46,4 +61,9 @@ pub(crate) fn sum(values: impl IntoIterator<Item = f64>) -> f64 {
         acc.add(v);
     }
     acc.value()
+}
+
+/// The compensated mean of a non-empty slice.
+pub(crate) fn mean(values: &[f64]) -> f64 {
+    sum(values.iter().copied()) / values.len() as f64
 }

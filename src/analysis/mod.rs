@@ -3,8 +3,14 @@
 
 pub mod allan;
 pub mod allan_fit;
+pub mod bias;
 pub(crate) mod compensated;
 pub mod confidence;
+pub mod line;
+pub mod misalignment;
+pub mod psd;
+pub mod scale_factor;
+pub mod sensitivity;
 
 /// A sample type the estimators read without copying the record: f64, or f32 for long records.
 pub trait Sample: Copy + Send + Sync {
