@@ -1,42 +1,13 @@
 //! Accuracy and stability of the overlapping Allan variance (12.11.4.1.2 b)) against an independent
 //! evaluation of the definition in double-double arithmetic and against published reference values.
 
+mod analysis_support;
+
+use analysis_support::Dd;
 use cvgspec::analysis::allan::{AllanError, TauSet, max_cluster_size, overlapping_allan_variance};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
-
-/// A double-double number hi + lo (Dekker; Knuth TwoSum, FMA TwoProduct): ~106-bit significand.
-#[derive(Clone, Copy, Debug)]
-struct Dd(f64, f64);
-
-impl Dd {
-    fn from(v: f64) -> Dd {
-        Dd(v, 0.0)
-    }
-    fn add(self, o: Dd) -> Dd {
-        let s = self.0 + o.0;
-        let bp = s - self.0;
-        let e = (self.0 - (s - bp)) + (o.0 - bp) + self.1 + o.1;
-        let hi = s + e;
-        Dd(hi, e - (hi - s))
-    }
-    fn neg(self) -> Dd {
-        Dd(-self.0, -self.1)
-    }
-    fn mul(self, o: Dd) -> Dd {
-        let p = self.0 * o.0;
-        let e = self.0.mul_add(o.0, -p) + (self.0 * o.1 + self.1 * o.0);
-        let hi = p + e;
-        Dd(hi, e - (hi - p))
-    }
-    fn div_f64(self, d: f64) -> Dd {
-        let q = self.0 / d;
-        let r = self.add(Dd::from(q).mul(Dd::from(d)).neg());
-        let q2 = r.0 / d;
-        Dd(q, 0.0).add(Dd::from(q2))
-    }
-}
 
 /// The definition, written out: θ_k = T0 Σ_{i<k} Ω_i, σ² = Σ (θ_{k+2n} − 2θ_{k+n} + θ_k)² / (2τ²(M+1−2n)),
 /// every operation in double-double (T0 = 1 here, so θ is the plain running sum).
@@ -57,7 +28,7 @@ fn reference_avar(rate: &[f64], n: usize) -> f64 {
             .add(theta[k]);
         sum = sum.add(d.mul(d));
     }
-    sum.div_f64(2.0 * (n * n) as f64 * terms as f64).0
+    sum.div(Dd::from(2.0 * (n * n) as f64 * terms as f64)).0
 }
 
 fn white(seed: u64, m: usize, sigma: f64, bias: f64) -> Vec<f64> {
