@@ -3,6 +3,8 @@
 //! The standard is data (`standard`), the writer's specification is typed (`spec`), and everything the
 //! tool produces is derived from those two. See ARCHITECTURE.md for the module map.
 
+pub mod analysis;
 pub mod cli;
+pub mod data;
 pub mod model;
 pub mod sim;
