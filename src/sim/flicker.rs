@@ -16,7 +16,7 @@
 //! at m = 1 the discrete process sits 44 % above the plateau in variance (aliasing of 1/f), the
 //! excess falls as ~ln(m)/m², and truncation removes the content below ~1/(L·Δt), pulling the
 //! variance down as m approaches L. `tests/sim_flicker.rs` tabulates it: the Allan deviation is
-//! within 2 % of 0.664·B for 8 ≤ m ≤ L/64 (see [`plateau_range`]).
+//! within 1 % of 0.664·B for 8 ≤ m ≤ L/64 (0.8 % at m = 8, ≤ 0.3 % from m = 16 to L/64) (see [`plateau_range`]).
 
 use std::sync::Arc;
 
@@ -42,7 +42,7 @@ pub fn filter_length(samples: usize) -> usize {
 }
 
 /// The averaging factors m (τ = m·Δt) over which the Allan deviation of the generated flicker
-/// is within 2 % of 0.664·B for a filter of `length` taps: `8 ..= length/64`.
+/// is within 1 % of 0.664·B for a filter of `length` taps: `8 ..= length/64`.
 pub fn plateau_range(length: usize) -> (usize, usize) {
     (8, length / 64)
 }
