@@ -1,0 +1,330 @@
+//! A nominal value with a tolerance: "0 ± 20 deg/h", "23 +2/-1 degC", "10 (deg/s)/V ± 500 ppm".
+//!
+//! The tolerance is either of the nominal's dimension (an absolute half-width, a temperature tolerance
+//! being a difference) or a pure number (ppm, %: relative to the nominal), as in the scale factor blank
+//! of IEEE 1431-2004 5.3.2, "[(°/s)/V, …] ± [ppm, %, …]".
+
+use std::fmt;
+
+use super::dimension::Dimension;
+use super::error::QuantityError;
+use super::number::Number;
+use super::range::strip_plus_minus;
+use super::unit::Unit;
+use super::value::{self, Quantity};
+
+/// Nominal, plus and minus half-widths (both non-negative; `minus` is the size below nominal).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tolerance {
+    pub nominal: Quantity,
+    pub plus: Quantity,
+    pub minus: Quantity,
+}
+
+const TOLERANCE_SHAPE: &str = "a nominal value with a tolerance, like \"0 ± 20 deg/h\", \"23 +2/-1 degC\" or \"10 (deg/s)/V ± 500 ppm\"";
+
+impl Tolerance {
+    /// Parses "N ± T unit", "N unit ± T unit", "N +P/-M unit" ("+-" and "+/-" stand for "±"). A
+    /// missing unit is taken from the other parts: the tolerance's from the nominal and the other
+    /// half-width, the nominal's from the tolerance.
+    pub fn parse(s: &str) -> Result<Tolerance, QuantityError> {
+        Self::parse_impl(s, None)
+    }
+
+    /// Like [`Tolerance::parse`]; the nominal must be of dimension `nominal_dimension` and the
+    /// tolerance of that dimension or a pure number (ppm, %).
+    pub fn parse_for(s: &str, nominal_dimension: Dimension) -> Result<Tolerance, QuantityError> {
+        Self::parse_impl(s, Some(nominal_dimension))
+    }
+
+    fn parse_impl(s: &str, expected: Option<Dimension>) -> Result<Tolerance, QuantityError> {
+        let t = s.trim();
+        let syntax = || QuantityError::Syntax {
+            found: t.to_string(),
+            expected: TOLERANCE_SHAPE,
+        };
+        let (nominal_number, after_number) = value::split_prefix(t)?;
+        let Some(op) = after_number.find(['±', '+']) else {
+            return Err(syntax());
+        };
+        let nominal_unit_text = after_number[..op].trim();
+        let operator = &after_number[op..];
+        let (plus_text, minus_text) = if let Some(rest) = strip_plus_minus(operator) {
+            (rest, rest)
+        } else {
+            let rest = &operator[1..];
+            let slash = minus_slash(rest).ok_or_else(syntax)?;
+            let minus = rest[slash + 1..].trim_start();
+            let minus = minus
+                .strip_prefix('-')
+                .or_else(|| minus.strip_prefix('−'))
+                .ok_or_else(syntax)?;
+            (&rest[..slash], minus)
+        };
+        let (plus_number, plus_unit) = value::split(plus_text)?;
+        let (minus_number, minus_unit) = value::split(minus_text)?;
+        for n in [&plus_number, &minus_number] {
+            if n.value < 0.0 {
+                return Err(QuantityError::NegativeTolerance {
+                    found: n.text.clone(),
+                });
+            }
+        }
+        let plus_unit = [plus_unit, minus_unit, nominal_unit_text]
+            .into_iter()
+            .find(|u| !u.is_empty())
+            .unwrap_or("");
+        let minus_unit = if minus_unit.is_empty() {
+            plus_unit
+        } else {
+            minus_unit
+        };
+        let nominal_unit_text = if nominal_unit_text.is_empty() {
+            plus_unit
+        } else {
+            nominal_unit_text
+        };
+        let nominal_whole = &t[..t.len() - operator.len()];
+        let nominal_unit = match expected {
+            Some(d) => value::unit_for(nominal_unit_text, d, nominal_whole)?,
+            None => parse_unit(nominal_unit_text)?,
+        };
+        let plus = tolerance_unit(plus_unit, &nominal_unit, expected, t)?;
+        let minus = tolerance_unit(minus_unit, &nominal_unit, expected, t)?;
+        Self::from_quantities(
+            Quantity {
+                number: nominal_number,
+                unit: nominal_unit,
+            },
+            Quantity {
+                number: plus_number,
+                unit: plus,
+            },
+            Quantity {
+                number: minus_number,
+                unit: minus,
+            },
+        )
+    }
+
+    /// The equivalent of the mapping form
+    /// `{nominal: 0, plus: 20, minus: 20, unit: deg/h, tolerance_unit: ppm}`; without a
+    /// `tolerance_unit` the tolerance is in the nominal's unit.
+    pub fn from_parts(
+        nominal: f64,
+        plus: f64,
+        minus: f64,
+        unit: &str,
+        tolerance_unit: Option<&str>,
+    ) -> Result<Tolerance, QuantityError> {
+        Self::from_parts_impl(nominal, plus, minus, unit, tolerance_unit, None)
+    }
+
+    /// Like [`Tolerance::from_parts`]; the nominal must be of dimension `nominal_dimension`.
+    pub fn from_parts_for(
+        nominal: f64,
+        plus: f64,
+        minus: f64,
+        unit: &str,
+        tolerance_unit: Option<&str>,
+        nominal_dimension: Dimension,
+    ) -> Result<Tolerance, QuantityError> {
+        Self::from_parts_impl(
+            nominal,
+            plus,
+            minus,
+            unit,
+            tolerance_unit,
+            Some(nominal_dimension),
+        )
+    }
+
+    fn from_parts_impl(
+        nominal: f64,
+        plus: f64,
+        minus: f64,
+        unit: &str,
+        tolerance_unit: Option<&str>,
+        expected: Option<Dimension>,
+    ) -> Result<Tolerance, QuantityError> {
+        let nominal = value::finite(nominal)?;
+        let plus = value::finite(plus)?;
+        let minus = value::finite(minus)?;
+        let whole = format!("{} {unit}", nominal.text);
+        let nominal_unit = match expected {
+            Some(d) => value::unit_for(unit, d, &whole)?,
+            None => parse_unit(unit)?,
+        };
+        let tol_unit = tolerance_unit.unwrap_or(unit);
+        let tol = tolerance_unit_of(tol_unit, &nominal_unit, expected, &whole)?;
+        Self::from_numbers(nominal, plus, minus, nominal_unit, Some(tol))
+    }
+
+    /// From numbers and units; `tolerance_unit` defaults to the nominal's.
+    pub fn from_numbers(
+        nominal: Number,
+        plus: Number,
+        minus: Number,
+        unit: Unit,
+        tolerance_unit: Option<Unit>,
+    ) -> Result<Tolerance, QuantityError> {
+        let tol = tolerance_unit.unwrap_or_else(|| unit.clone());
+        Self::from_quantities(
+            Quantity {
+                number: nominal,
+                unit,
+            },
+            Quantity {
+                number: plus,
+                unit: tol.clone(),
+            },
+            Quantity {
+                number: minus,
+                unit: tol,
+            },
+        )
+    }
+
+    /// Checks finiteness, non-negative half-widths, and that each half-width is of the nominal's
+    /// dimension or relative (a pure number against a dimensioned, non-absolute-temperature nominal).
+    pub fn from_quantities(
+        nominal: Quantity,
+        plus: Quantity,
+        minus: Quantity,
+    ) -> Result<Tolerance, QuantityError> {
+        for q in [&nominal, &plus, &minus] {
+            if !q.value().is_finite() {
+                return Err(QuantityError::NotFinite {
+                    found: q.number.text.clone(),
+                });
+            }
+        }
+        for q in [&plus, &minus] {
+            if q.value() < 0.0 {
+                return Err(QuantityError::NegativeTolerance {
+                    found: q.to_string(),
+                });
+            }
+            check_tolerance_dimension(q.unit.dimension(), &nominal.unit, &q.to_string())?;
+        }
+        Ok(Tolerance {
+            nominal,
+            plus,
+            minus,
+        })
+    }
+
+    /// Whether the half-widths are relative to the nominal (ppm, % of a dimensioned nominal).
+    pub fn is_relative(&self) -> bool {
+        is_relative(self.plus.dimension(), &self.nominal.unit)
+    }
+
+    /// The upper half-width in SI, absolute: a relative tolerance is taken of the nominal's magnitude.
+    pub fn plus_si(&self) -> f64 {
+        self.half_width_si(&self.plus)
+    }
+
+    /// The lower half-width in SI, absolute (non-negative).
+    pub fn minus_si(&self) -> f64 {
+        self.half_width_si(&self.minus)
+    }
+
+    fn half_width_si(&self, q: &Quantity) -> f64 {
+        if is_relative(q.dimension(), &self.nominal.unit) {
+            q.si_difference() * self.nominal.si_difference().abs()
+        } else {
+            q.si_difference()
+        }
+    }
+
+    /// The lowest and highest values allowed, in SI (absolute, so degC nominals come out in K).
+    pub fn bounds_si(&self) -> (f64, f64) {
+        let n = self.nominal.si();
+        (n - self.minus_si(), n + self.plus_si())
+    }
+}
+
+fn is_relative(tolerance: Dimension, nominal: &Unit) -> bool {
+    tolerance == Dimension::DIMENSIONLESS && nominal.dimension() != Dimension::DIMENSIONLESS
+}
+
+fn check_tolerance_dimension(
+    tolerance: Dimension,
+    nominal: &Unit,
+    found: &str,
+) -> Result<(), QuantityError> {
+    let relative_ok = !nominal.is_absolute_temperature();
+    if tolerance == nominal.dimension() || (relative_ok && is_relative(tolerance, nominal)) {
+        Ok(())
+    } else {
+        Err(QuantityError::WrongDimension {
+            found: found.to_string(),
+            found_dimension: tolerance,
+            expected: nominal.dimension(),
+        })
+    }
+}
+
+fn parse_unit(text: &str) -> Result<Unit, QuantityError> {
+    if text.is_empty() {
+        Ok(Unit::one())
+    } else {
+        Ok(Unit::parse(text)?)
+    }
+}
+
+/// The tolerance's unit from its text: of the nominal's dimension where one is expected (so "g"
+/// resolves like the nominal's), else as written.
+fn tolerance_unit(
+    text: &str,
+    nominal: &Unit,
+    expected: Option<Dimension>,
+    whole: &str,
+) -> Result<Unit, QuantityError> {
+    if text.is_empty() {
+        return Ok(nominal.clone());
+    }
+    tolerance_unit_of(text, nominal, expected, whole)
+}
+
+fn tolerance_unit_of(
+    text: &str,
+    nominal: &Unit,
+    expected: Option<Dimension>,
+    whole: &str,
+) -> Result<Unit, QuantityError> {
+    let unit = match expected {
+        Some(d) => Unit::parse_for(text, d).or_else(|_| Unit::parse(text))?,
+        None => Unit::parse(text)?,
+    };
+    check_tolerance_dimension(unit.dimension(), nominal, whole)?;
+    Ok(unit)
+}
+
+/// The index of the "/" that separates "+P" from "-M": a "/" whose next non-blank character is a
+/// minus sign (no unit expression has a "/" followed by "-").
+fn minus_slash(rest: &str) -> Option<usize> {
+    rest.char_indices()
+        .filter(|&(_, c)| c == '/')
+        .find(|&(i, _)| rest[i + 1..].trim_start().starts_with(['-', '−']))
+        .map(|(i, _)| i)
+}
+
+impl fmt::Display for Tolerance {
+    /// "0 ± 20 deg/h" and "23 +2/-1 degC" when all parts share one unit; otherwise each part with its
+    /// own: "10 (deg/s)/V ± 500 ppm", "23 degC +2 degC/-1 K".
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let same = self.plus.unit == self.nominal.unit && self.minus.unit == self.nominal.unit;
+        let symmetric = self.plus == self.minus;
+        match (same, symmetric) {
+            (true, true) => write!(f, "{} ± {}", self.nominal.number, self.plus),
+            (true, false) => write!(
+                f,
+                "{} +{}/-{}",
+                self.nominal.number, self.plus.number, self.minus
+            ),
+            (false, true) => write!(f, "{} ± {}", self.nominal, self.plus),
+            (false, false) => write!(f, "{} +{}/-{}", self.nominal, self.plus, self.minus),
+        }
+    }
+}
