@@ -308,6 +308,38 @@ fn canonical_spelling_is_stable_and_keeps_the_writers_grouping() {
     }
 }
 
+#[test]
+fn dimension_names_for_messages() {
+    let name = |s: &str| unit(s).dimension().name();
+    assert_eq!(name("deg/s"), "angular rate");
+    assert_eq!(name("(deg/s)/V"), "angular rate per voltage");
+    assert_eq!(name("(deg/h)/LSB"), "angular rate per count");
+    assert_eq!(name("LSB/(deg/s)"), "count per angular rate");
+    assert_eq!(name("(deg/h)/degC"), "angular rate per temperature");
+    assert_eq!(
+        name("(deg/h)/(degC/m)"),
+        "angular rate per temperature gradient"
+    );
+    assert_eq!(
+        name("(deg/h)/(degC/s)"),
+        "angular rate per temperature rate"
+    );
+    assert_eq!(
+        name("(deg/h)/(g^2/Hz)"),
+        "angular rate per acceleration spectral density"
+    );
+    assert_eq!(
+        name("(deg/sqrt(h))/(g/sqrt(Hz))"),
+        "angle random walk per acceleration noise density"
+    );
+    assert_eq!(name("ppm/degC"), "inverse temperature");
+    assert_eq!(name("V/degC"), "voltage per temperature");
+    assert_eq!(name("deg/sqrt(h)"), "angle·time^-1/2");
+    // No named quotient: the formula over base dimensions, angle first.
+    assert_eq!(name("deg*m^3"), "angle·length^3");
+    assert_eq!(Dimension::ANGULAR_RATE.to_string(), "angular rate");
+}
+
 // ---------------------------------------------------------------- numbers and quantities
 
 #[test]

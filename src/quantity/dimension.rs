@@ -106,6 +106,17 @@ impl Dimension {
     pub const FLUENCE: Dimension = whole(-2, 0, 0, 0, 0, 0, 0);
     /// Magnetic flux density (T, mT, G).
     pub const MAGNETIC_FLUX_DENSITY: Dimension = whole(0, 1, -2, -1, 0, 0, 0);
+    /// Temperature gradient (degC/m), the input of the drift sensitivity of 5.3.3.1.2 c).
+    pub const TEMPERATURE_GRADIENT: Dimension = whole(-1, 0, 0, 0, 1, 0, 0);
+    /// Rate of temperature change (degC/s), the input of the drift sensitivity of 5.3.3.1.2 d).
+    pub const TEMPERATURE_RATE: Dimension = whole(0, 0, -1, 0, 1, 0, 0);
+    /// Acceleration power spectral density ((m/s^2)^2/Hz, g^2/Hz), the random vibration input of
+    /// 5.3.3.1.2 f) to k). Dimensionally equal to an absorbed dose rate.
+    pub const ACCELERATION_SPECTRAL_DENSITY: Dimension = whole(2, 0, -3, 0, 0, 0, 0);
+    /// Acceleration noise density ((m/s^2)/sqrt(Hz)), the broadband input of 5.3.3.1.2 l).
+    pub const ACCELERATION_NOISE_DENSITY: Dimension = Dimension {
+        halves: [2, 0, -3, 0, 0, 0, 0, 0],
+    };
     /// A digital count (LSB, pulse).
     pub const COUNT: Dimension = whole(0, 0, 0, 0, 0, 0, 1);
     /// A logarithmic level (dB).
@@ -114,7 +125,7 @@ impl Dimension {
     };
 
     /// The dimensions that have a name of their own, for messages.
-    const NAMED: [(Dimension, &'static str); 30] = [
+    const NAMED: [(Dimension, &'static str); 33] = [
         (Self::DIMENSIONLESS, "dimensionless"),
         (Self::ANGLE, "angle"),
         (Self::ANGULAR_RATE, "angular rate"),
@@ -138,22 +149,54 @@ impl Dimension {
         (Self::DENSITY, "density"),
         (Self::VOLUME_FLOW, "volume flow (leak rate)"),
         (Self::ABSORBED_DOSE, "absorbed dose"),
-        (Self::DOSE_RATE, "absorbed dose rate"),
+        (
+            Self::DOSE_RATE,
+            "absorbed dose rate or acceleration spectral density",
+        ),
         (Self::FLUENCE, "fluence"),
         (Self::MAGNETIC_FLUX_DENSITY, "magnetic flux density"),
         (Self::COUNT, "count"),
         (Self::LEVEL, "level (dB)"),
+        (Self::TEMPERATURE_GRADIENT, "temperature gradient"),
+        (Self::TEMPERATURE_RATE, "temperature rate"),
+        (
+            Self::ACCELERATION_NOISE_DENSITY,
+            "acceleration noise density",
+        ),
         (Self::ANGLE_RANDOM_WALK, "angle·time^-1/2"),
         (Self::RATE_RANDOM_WALK, "angle·time^-3/2"),
     ];
 
-    /// The dimension's name ("angular rate"), or its formula over the base dimensions
-    /// ("angle·length^-1·time" for a drift rate per acceleration) when it has no name.
+    /// The dimension's name ("angular rate"); else a quotient of two named dimensions ("angular rate
+    /// per voltage" for a scale factor in (deg/s)/V, "inverse temperature" for ppm/degC); else its
+    /// formula over the base dimensions ("angle·length^-2·time^2").
     pub fn name(&self) -> String {
-        if let Some((_, name)) = Self::NAMED.iter().find(|(d, _)| d == self) {
-            return (*name).to_string();
+        if let Some(name) = Self::named(*self) {
+            return name.to_string();
+        }
+        for (numerator, n) in QUOTIENT_NUMERATORS {
+            let Some(denominator) = numerator.checked_div(*self) else {
+                continue;
+            };
+            if let Some((_, d)) = QUOTIENT_DENOMINATORS
+                .iter()
+                .find(|(d, _)| *d == denominator)
+            {
+                return if n.is_empty() {
+                    format!("inverse {d}")
+                } else {
+                    format!("{n} per {d}")
+                };
+            }
         }
         self.formula()
+    }
+
+    fn named(d: Dimension) -> Option<&'static str> {
+        Self::NAMED
+            .iter()
+            .find(|(n, _)| *n == d)
+            .map(|(_, name)| *name)
     }
 
     /// The dimension as a product of base dimensions with exponents: "angle·time^-1/2".
@@ -202,6 +245,44 @@ impl Dimension {
         Some(Dimension { halves: out })
     }
 }
+
+/// Numerators of the sensitivities and scale factors the standard names, in order of preference (a gyro
+/// output is first an angular rate); the empty name is a pure number ("inverse temperature").
+const QUOTIENT_NUMERATORS: [(Dimension, &str); 7] = [
+    (Dimension::ANGULAR_RATE, "angular rate"),
+    (Dimension::ANGLE, "angle"),
+    (Dimension::ANGLE_RANDOM_WALK, "angle random walk"),
+    (Dimension::COUNT, "count"),
+    (Dimension::VOLTAGE, "voltage"),
+    (Dimension::FREQUENCY, "frequency"),
+    (Dimension::DIMENSIONLESS, ""),
+];
+
+/// Denominators of those quotients: the inputs a gyro is sensitive to, and its output quantities.
+const QUOTIENT_DENOMINATORS: [(Dimension, &str); 16] = [
+    (Dimension::VOLTAGE, "voltage"),
+    (Dimension::FREQUENCY, "frequency"),
+    (Dimension::COUNT, "count"),
+    (Dimension::TEMPERATURE, "temperature"),
+    (Dimension::TEMPERATURE_GRADIENT, "temperature gradient"),
+    (Dimension::TEMPERATURE_RATE, "temperature rate"),
+    (Dimension::ACCELERATION, "acceleration"),
+    (
+        Dimension::ACCELERATION_SPECTRAL_DENSITY,
+        "acceleration spectral density",
+    ),
+    (
+        Dimension::ACCELERATION_NOISE_DENSITY,
+        "acceleration noise density",
+    ),
+    (Dimension::ANGULAR_RATE, "angular rate"),
+    (Dimension::ANGLE, "angle"),
+    (Dimension::TIME, "time"),
+    (Dimension::LENGTH, "length"),
+    (Dimension::CURRENT, "electric current"),
+    (Dimension::MAGNETIC_FLUX_DENSITY, "magnetic flux density"),
+    (Dimension::PRESSURE, "pressure"),
+];
 
 /// "^-1/2", "^2", "" for an exponent given in half-units.
 fn exponent_suffix(halves: i8) -> String {

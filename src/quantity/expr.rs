@@ -283,7 +283,11 @@ impl Parser<'_> {
             Some(i) => Ok(Node::Atom(i)),
             None => Err(UnitError::Unknown {
                 found: spelling.to_string(),
-                suggestion: suggest::closest(spelling, table::spellings()),
+                suggestion: table::HINTS
+                    .iter()
+                    .find(|(word, _)| *word == spelling)
+                    .map(|(_, meant)| (*meant).to_string())
+                    .or_else(|| suggest::closest(spelling, table::spellings())),
             }),
         }
     }

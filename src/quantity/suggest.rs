@@ -16,9 +16,9 @@ fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// The candidate closest to `found`, if it is close: a match ignoring case wins outright; otherwise the
-/// smallest edit distance not above a third of the length (at least 1) wins, the earliest candidate
-/// on ties so the answer is deterministic. Each candidate is `(spelling, answer)`: the answer is what
+/// The candidate closest to `found`, if it is close: a match ignoring case wins outright; otherwise,
+/// for words of three characters or more, the smallest edit distance not above a third of the length
+/// (at least 1) wins, the earliest candidate on ties so the answer is deterministic. Each candidate is `(spelling, answer)`: the answer is what
 /// is suggested (the canonical spelling of the matched one).
 pub(crate) fn closest<'a>(
     found: &str,
@@ -34,7 +34,12 @@ pub(crate) fn closest<'a>(
     {
         return Some(answer.to_string());
     }
-    let limit = (found.chars().count() / 3).max(1);
+    // One- and two-letter words are one edit away from most short units: no guess for them.
+    let len = found.chars().count();
+    if len < 3 {
+        return None;
+    }
+    let limit = (len / 3).max(1);
     let mut best: Option<(usize, &str)> = None;
     for (spelling, answer) in candidates {
         let d = edit_distance(found, spelling);
@@ -64,5 +69,6 @@ mod tests {
         assert_eq!(closest("hz", c.iter().copied()), Some("Hz".to_string()));
         assert_eq!(closest("degs", c.iter().copied()), Some("deg".to_string()));
         assert_eq!(closest("furlong", c.iter().copied()), None);
+        assert_eq!(closest("B", c.iter().copied()), None);
     }
 }

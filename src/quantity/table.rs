@@ -75,15 +75,15 @@ pub(crate) static ATOMS: &[Atom] = &[
     atom("arcmin", &["′", "'"], DEGREE / 60.0, D::ANGLE),
     atom("arcsec", &["″", "\"", "''", "”"], DEGREE / 3600.0, D::ANGLE),
     // time
-    atom("s", &["sec", "second", "seconds"], 1.0, D::TIME),
-    atom("ms", &[], 1e-3, D::TIME),
-    atom("us", &["µs", "μs"], 1e-6, D::TIME),
+    atom("s", &["sec", "secs", "second", "seconds"], 1.0, D::TIME),
+    atom("ms", &["msec"], 1e-3, D::TIME),
+    atom("us", &["µs", "μs", "usec"], 1e-6, D::TIME),
     atom("ns", &[], 1e-9, D::TIME),
-    atom("min", &["minute", "minutes"], 60.0, D::TIME),
-    atom("h", &["hr", "hour", "hours"], 3600.0, D::TIME),
+    atom("min", &["mins", "minute", "minutes"], 60.0, D::TIME),
+    atom("h", &["hr", "hrs", "hour", "hours"], 3600.0, D::TIME),
     atom("days", &["d", "day"], 86400.0, D::TIME),
     atom("months", &["month"], JULIAN_YEAR / 12.0, D::TIME),
-    atom("years", &["year", "yr"], JULIAN_YEAR, D::TIME),
+    atom("years", &["year", "yr", "yrs"], JULIAN_YEAR, D::TIME),
     // frequency
     atom("Hz", &[], 1.0, D::FREQUENCY),
     atom("mHz", &[], 1e-3, D::FREQUENCY),
@@ -166,6 +166,10 @@ pub(crate) static ATOMS: &[Atom] = &[
     atom("pulse", &["pulses"], 1.0, D::COUNT),
     atom("count", &["counts"], 1.0, D::COUNT),
 ];
+
+/// Words that are not units but are one short step from one, with the spelling meant ("C" alone is the
+/// coulomb elsewhere; here it is almost always a degree Celsius missing its degree sign).
+pub(crate) static HINTS: &[(&str, &str)] = &[("C", "degC"), ("degreesC", "degC"), ("degF", "degC")];
 
 /// The index of the atom spelled `s` (canonical or alias), exactly.
 pub(crate) fn lookup(s: &str) -> Option<usize> {
