@@ -7,4 +7,5 @@ pub mod analysis;
 pub mod cli;
 pub mod data;
 pub mod model;
+pub mod quantity;
 pub mod sim;
