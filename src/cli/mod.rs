@@ -7,6 +7,9 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod eval;
+mod simulate;
+
 /// Write, check and test Coriolis vibratory gyro specifications (IEEE Std 1431-2004).
 #[derive(Debug, Parser)]
 #[command(name = "cvgspec", version, about, propagate_version = true)]
@@ -16,7 +19,12 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {}
+enum Command {
+    /// Simulate a gyro record: the 8.3 model equation in a Part II test scene.
+    Simulate(Box<simulate::SimulateArgs>),
+    /// Evaluate the 8.3 model equation: output, each term, and the worst case over ranges.
+    Eval(eval::EvalArgs),
+}
 
 /// Exit code for findings in the input (a specification error, bad data).
 pub const EXIT_FINDINGS: u8 = 1;
@@ -33,5 +41,8 @@ pub fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Simulate(args) => simulate::run(*args),
+        Command::Eval(args) => eval::run(args),
+    }
 }

@@ -11,6 +11,7 @@ mod coefficients;
 mod equation;
 mod error;
 mod inputs;
+pub mod text;
 mod worst_case;
 
 pub use coefficients::{

@@ -1,0 +1,282 @@
+//! `cvgspec eval`: the 8.3 model equation at one operating point, each term's contribution, and the
+//! worst case over stated ranges.
+
+use std::process::ExitCode;
+
+use clap::{Args, ValueEnum};
+use serde_json::{Value, json};
+
+use super::simulate::quantity;
+use super::{EXIT_FINDINGS, EXIT_USAGE};
+use crate::model::text;
+use crate::model::{
+    Coefficients, EnvironmentRange, Evaluation, OutputType, Variable, WorstCase, worst_case,
+};
+use crate::quantity::{Dimension, Range, Unit, format_sig};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Human,
+    Json,
+}
+
+/// Evaluate the 8.3 model equation for explicit coefficients.
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// The 8.3 coefficients: "DF=1 deg/h, epsK0=300 ppm, ThetaY=0.5 mrad, DT=0.01 deg/h/degC, …".
+    #[arg(long)]
+    coefficients: String,
+    /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, rate.
+    #[arg(long, default_value = "rate")]
+    output_type: String,
+    /// S0, the nominal scale factor ("0.1 (deg/s)/V", "0.01 (deg/s)/LSB", "1e-4 deg/LSB").
+    #[arg(long)]
+    scale_factor: Option<String>,
+    /// Vref of a ratiometric output.
+    #[arg(long)]
+    reference_voltage: Option<String>,
+    /// Kr of a ratiometric output.
+    #[arg(long, default_value = "0")]
+    kr: String,
+    /// Δt between output words of a whole-angle output.
+    #[arg(long, default_value = "1s")]
+    interval: String,
+    /// The operating point: "rate=10 deg/s, temperature=60 degC, accel=1 g, Vp=5 V, …".
+    #[arg(long, default_value = "")]
+    input: String,
+    /// Ranges to take the worst case over: "temperature=-40 .. 85 degC; rate=-100 .. 100 deg/s; accel=-10 .. 10 g".
+    #[arg(long)]
+    range: Option<String>,
+    /// The temperature at which ΔT = 0.
+    #[arg(long, default_value = "25 degC")]
+    reference_temperature: String,
+    /// Unit of rate terms.
+    #[arg(long, default_value = "deg/h")]
+    unit: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "human")]
+    format: Format,
+}
+
+fn setup(a: &EvalArgs) -> Result<(Coefficients, f64, Unit), String> {
+    let si = |flag: &str, t: &str, d: Dimension, u: &str| {
+        quantity(flag, t, d, u).map(|q| q.si_difference())
+    };
+    let vref = match &a.reference_voltage {
+        Some(t) => Some(si("reference-voltage", t, Dimension::VOLTAGE, "V")?),
+        None => None,
+    };
+    let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
+    let interval = si("interval", &a.interval, Dimension::TIME, "s")?;
+    let output = OutputType::from_name(&a.output_type, vref, kr, interval)
+        .map_err(|e| format!("--output-type: {e}"))?;
+    let s0 = match (&output, &a.scale_factor) {
+        (OutputType::Rate, None) => 1.0,
+        (_, Some(t)) => {
+            text::scale_factor(&output, t).map_err(|e| format!("--scale-factor: {e}"))?
+        }
+        (_, None) => {
+            return Err(format!(
+                "--scale-factor is required for a {} output",
+                a.output_type
+            ));
+        }
+    };
+    let mut c = Coefficients::ideal(output, s0);
+    text::apply_coefficients(&mut c, &a.coefficients)
+        .map_err(|e| format!("--coefficients: {e}"))?;
+    c.validate().map_err(|e| e.to_string())?;
+    let reference = quantity(
+        "reference-temperature",
+        &a.reference_temperature,
+        Dimension::TEMPERATURE,
+        "degC",
+    )?
+    .si();
+    let unit =
+        Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE).map_err(|e| format!("--unit: {e}"))?;
+    Ok((c, reference, unit))
+}
+
+/// The ranges of `--range`: `NAME=LOW .. HIGH UNIT` separated by ';'.
+fn ranges(text: &str, reference_k: f64) -> Result<Vec<EnvironmentRange>, String> {
+    let mut out = Vec::new();
+    for item in text.split(';').map(str::trim).filter(|s| !s.is_empty()) {
+        let (name, value) = item
+            .split_once('=')
+            .ok_or_else(|| format!("--range: `{item}` is not NAME=LOW .. HIGH UNIT"))?;
+        let (variable, dimension) = match name.trim() {
+            "rate" => (Variable::Rate(0), Dimension::ANGULAR_RATE),
+            "rate_XRA" => (Variable::Rate(1), Dimension::ANGULAR_RATE),
+            "rate_YRA" => (Variable::Rate(2), Dimension::ANGULAR_RATE),
+            "temperature" | "delta_T" => (Variable::DeltaTemperature, Dimension::TEMPERATURE),
+            "gradient" => (
+                Variable::TemperatureGradient,
+                Dimension::TEMPERATURE_GRADIENT,
+            ),
+            "temperature_rate" => (Variable::TemperatureRate, Dimension::TEMPERATURE_RATE),
+            "accel" | "accel_IRA" => (Variable::Acceleration(0), Dimension::ACCELERATION),
+            "accel_XRA" => (Variable::Acceleration(1), Dimension::ACCELERATION),
+            "accel_YRA" => (Variable::Acceleration(2), Dimension::ACCELERATION),
+            "aVR" => (
+                Variable::VibrationResonance,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "aVdF" => (
+                Variable::VibrationDifferenceFrequency,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "aVD" => (
+                Variable::VibrationDrive,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "aVP" => (
+                Variable::VibrationPickoff,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "aVSR" => (
+                Variable::VibrationStructuralResonance,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "aVOF" => (
+                Variable::VibrationOperatingFrequency,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "aVBB" => (
+                Variable::VibrationBroadband,
+                Dimension::ACCELERATION_SPECTRAL_DENSITY,
+            ),
+            "Vp" => (Variable::SupplyVoltage, Dimension::VOLTAGE),
+            other => return Err(format!("--range: unknown input `{other}`")),
+        };
+        let r = Range::parse_for(value.trim(), dimension)
+            .map_err(|e| format!("--range {name}: {e}"))?;
+        let (low, high) = if name.trim() == "temperature" {
+            (r.low.si() - reference_k, r.high.si() - reference_k)
+        } else {
+            (r.low.si_difference(), r.high.si_difference())
+        };
+        out.push(EnvironmentRange {
+            variable,
+            low,
+            high,
+        });
+    }
+    Ok(out)
+}
+
+fn value(v: f64, unit: &str) -> Value {
+    json!({"value": v, "unit": unit})
+}
+
+fn report(c: &Coefficients, e: &Evaluation, wc: Option<&WorstCase>, unit: &Unit) -> Value {
+    let output_unit = c.output.output_unit().unwrap_or(unit.canonical());
+    let output = if c.output == OutputType::Rate {
+        unit.from_si(e.output)
+    } else {
+        e.output
+    };
+    let terms: Vec<Value> = e
+        .terms
+        .iter()
+        .map(|t| {
+            if t.term.is_scale_factor() {
+                json!({"symbol": t.term.symbol(), "value": t.value * 1e6, "unit": "ppm"})
+            } else {
+                json!({"symbol": t.term.symbol(), "value": unit.from_si(t.value), "unit": unit.canonical()})
+            }
+        })
+        .collect();
+    let mut r = json!({
+        "output": value(output, output_unit),
+        "indicated_rate": value(unit.from_si(e.indicated_rate), unit.canonical()),
+        "terms": terms,
+    });
+    if let Some(w) = wc {
+        let corner: Vec<Value> = w
+            .corner
+            .iter()
+            .map(|(v, x)| json!({"input": v.name(), "value_si": x}))
+            .collect();
+        r["worst_case"] = json!({
+            "error": value(unit.from_si(w.error), unit.canonical()),
+            "corner": corner,
+        });
+    }
+    r
+}
+
+fn human(r: &Value) -> String {
+    let q = |v: &Value| {
+        format!(
+            "{} {}",
+            v["value"]
+                .as_f64()
+                .map(|x| format_sig(x, 9))
+                .unwrap_or_default(),
+            v["unit"].as_str().unwrap_or("")
+        )
+    };
+    let mut s = format!("output          {}\n", q(&r["output"]));
+    s += &format!("indicated rate  {}\n", q(&r["indicated_rate"]));
+    s += "terms:\n";
+    for t in r["terms"].as_array().into_iter().flatten() {
+        s += &format!("  {:<24} {}\n", t["symbol"].as_str().unwrap_or(""), q(t));
+    }
+    if let Some(w) = r.get("worst_case") {
+        s += &format!("worst-case error {}\n  at", q(&w["error"]));
+        for c in w["corner"].as_array().into_iter().flatten() {
+            s += &format!(
+                " {}={} (SI)",
+                c["input"].as_str().unwrap_or(""),
+                c["value_si"]
+                    .as_f64()
+                    .map(|x| format_sig(x, 6))
+                    .unwrap_or_default()
+            );
+        }
+        s += "\n";
+    }
+    s
+}
+
+/// Runs `cvgspec eval`.
+pub fn run(a: EvalArgs) -> ExitCode {
+    let (c, reference, unit) = match setup(&a) {
+        Ok(v) => v,
+        Err(m) => {
+            eprintln!("error: {m}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
+    let prepared = text::inputs(&a.input, reference)
+        .map_err(|e| format!("--input: {e}"))
+        .and_then(|x| match &a.range {
+            Some(t) => ranges(t, reference).map(|r| (x, Some(r))),
+            None => Ok((x, None)),
+        });
+    let (x, rs) = match prepared {
+        Ok(v) => v,
+        Err(m) => {
+            eprintln!("error: {m}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
+    let evaluated = c.evaluate(&x).and_then(|e| match &rs {
+        Some(r) => worst_case(&c, &x, r).map(|w| (e, Some(w))),
+        None => Ok((e, None)),
+    });
+    let (e, wc) = match evaluated {
+        Ok(v) => v,
+        Err(err) => {
+            eprintln!("error: {err}");
+            return ExitCode::from(EXIT_FINDINGS);
+        }
+    };
+    let r = report(&c, &e, wc.as_ref(), &unit);
+    match a.format {
+        Format::Json => println!("{r:#}"),
+        Format::Human => print!("{}", human(&r)),
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,661 @@
+//! `cvgspec simulate`: a simulated gyro record from explicit coefficients, in one scene of Part II.
+
+use std::fs;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Subcommand, ValueEnum};
+
+use super::{EXIT_FINDINGS, EXIT_USAGE};
+use crate::model::text::{self, TextError};
+use crate::model::{Coefficients, OutputType, Term};
+use crate::quantity::{Dimension, Quantity, Unit};
+use crate::sim::{
+    Conditions, Orientation, Quantization, RunError, Sample, Scene, Simulation, TemperatureLeg,
+};
+
+/// Simulate a gyro record (8.3 model equation in a Part II test scene).
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct SimulateArgs {
+    #[command(subcommand)]
+    command: Option<SimulateCommand>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+/// Other simulators (each one variant and one dispatch arm in [`run`]).
+#[derive(Debug, Subcommand)]
+enum SimulateCommand {}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum SceneName {
+    /// 12.11.3.1 static drift run.
+    Drift,
+    /// 12.9.3.1 rate-table scale factor series.
+    ScaleFactor,
+    /// 12.12.3.1 input axis misalignment, positions 0° and 90°, ± rates.
+    Misalignment,
+    /// 12.11.3.3 temperature steps and ramps.
+    Temperature,
+    /// 12.9.3.2.2 tilt positions (gravity components).
+    Tilt,
+    /// 12.5.3 turn-on on a rate table.
+    TurnOn,
+    /// 12.15.3 sinusoidal table oscillation.
+    TransferFunction,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum OutputFormat {
+    /// CSV with a header row.
+    Csv,
+    /// The `rate` column alone as little-endian f64.
+    F64le,
+    /// The `rate` column alone as little-endian f32.
+    F32le,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum QuantizeMode {
+    /// Q only as white angle noise (the standard's model).
+    WhiteAngle,
+    /// Also round the digital or whole-angle output word (residue carried for angle outputs).
+    Word,
+}
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    /// Random drift coefficients: "N=0.15 deg/sqrt(h), B=0.5 deg/h, K=0.01 deg/h/sqrt(h), R=…, Q=…, qc=…, Tc=…".
+    #[arg(long, default_value = "")]
+    noise: String,
+    /// DF, the bias, e.g. "1 deg/h".
+    #[arg(long)]
+    bias: Option<String>,
+    /// Other 8.3 coefficients: "ThetaX=0.5 mrad, epsK0=300 ppm, DT=0.01 deg/h/degC, Da=1 deg/h/g, …".
+    #[arg(long, default_value = "")]
+    coefficients: String,
+    /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, or rate
+    /// (an ideal rate output, no output stage).
+    #[arg(long, default_value = "rate")]
+    output_type: String,
+    /// S0, the nominal scale factor, e.g. "0.1 (deg/s)/V", "0.01 (deg/s)/LSB", "1e-4 deg/LSB".
+    #[arg(long)]
+    scale_factor: Option<String>,
+    /// Vref of a ratiometric output, e.g. "5 V".
+    #[arg(long)]
+    reference_voltage: Option<String>,
+    /// Kr of a ratiometric output.
+    #[arg(long, default_value = "0")]
+    kr: String,
+    /// Sample rate: "100" or "100Hz"; for whole-angle outputs also the data rate (Δt = 1/rate).
+    #[arg(long)]
+    sample_rate: String,
+    /// Record duration of a drift run or turn-on record: "7200", "7200s" or "2h".
+    #[arg(long)]
+    duration: Option<String>,
+    /// The random seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// The trial (ChaCha stream) of the seed.
+    #[arg(long, default_value_t = 0)]
+    trial: u64,
+    /// The scene (the Part II test whose stimulus is simulated).
+    #[arg(long, value_enum, default_value = "drift")]
+    scene: SceneName,
+    /// Mounting of a static scene: ira-up, ira-down, ira-north, ira-south, ira-east, ira-west,
+    /// ira-polar, xra-up, yra-up.
+    #[arg(long, default_value = "ira-up")]
+    orientation: String,
+    /// Latitude, e.g. "45 deg".
+    #[arg(long, default_value = "0 deg")]
+    latitude: String,
+    /// Test temperature, e.g. "25 degC".
+    #[arg(long, default_value = "25 degC")]
+    temperature: String,
+    /// Temperature at which ΔT = 0.
+    #[arg(long, default_value = "25 degC")]
+    reference_temperature: String,
+    /// Scale factor rates, signed for direction: "1, -1, 10, -10, 100, -100 deg/s".
+    #[arg(long)]
+    rates: Option<String>,
+    /// Table revolutions per measurement (scale factor, misalignment).
+    #[arg(long, default_value = "1")]
+    revolutions: f64,
+    /// Measurements at each rate (scale factor).
+    #[arg(long, default_value_t = 1)]
+    measurements: u32,
+    /// Zero-rate runs before the rates (scale factor).
+    #[arg(long, default_value_t = 1)]
+    zero_rate_runs: u32,
+    /// Duration of each zero-rate run.
+    #[arg(long, default_value = "60s")]
+    zero_rate_duration: String,
+    /// Table axis tilt from vertical for the scale factor series (12.9.3.2.2).
+    #[arg(long, default_value = "0 deg")]
+    table_tilt: String,
+    /// Tilt positions: "0, 30, 60, 90 deg" (tilt scene).
+    #[arg(long)]
+    tilts: Option<String>,
+    /// Dwell at each tilt position.
+    #[arg(long, default_value = "60s")]
+    dwell: String,
+    /// Table rate (misalignment, turn-on), e.g. "10 deg/s".
+    #[arg(long)]
+    table_rate: Option<String>,
+    /// Temperature profile, legs separated by ';': "dwell 30min; ramp 85 degC at 1 degC/min; step 25 degC for 1h".
+    #[arg(long)]
+    profile: Option<String>,
+    /// Oscillation frequencies: "1, 2, 5, 10 Hz" (transfer function).
+    #[arg(long)]
+    frequencies: Option<String>,
+    /// Oscillation rate amplitude, e.g. "10 deg/s" (transfer function).
+    #[arg(long)]
+    amplitude: Option<String>,
+    /// Periods at each frequency (transfer function).
+    #[arg(long, default_value = "10")]
+    cycles: f64,
+    /// Quantization: Q as white angle noise only, or also round the output word.
+    #[arg(long, value_enum, default_value = "white-angle")]
+    quantize: QuantizeMode,
+    /// Unit of the rate columns.
+    #[arg(long, default_value = "deg/s")]
+    unit: String,
+    /// Output file (written atomically); standard output if absent.
+    #[arg(short = 'o', long)]
+    output: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    output_format: OutputFormat,
+}
+
+/// A bad argument: its message; exit 2.
+struct Usage(String);
+
+impl From<TextError> for Usage {
+    fn from(e: TextError) -> Usage {
+        Usage(e.to_string())
+    }
+}
+
+/// Parses a quantity of `dimension`; a bare number takes `default_unit`.
+pub(super) fn quantity(
+    flag: &str,
+    text: &str,
+    dimension: Dimension,
+    default_unit: &str,
+) -> Result<Quantity, String> {
+    let t = text.trim();
+    let with_unit = if t.parse::<f64>().is_ok() {
+        format!("{t} {default_unit}")
+    } else {
+        t.to_string()
+    };
+    Quantity::parse_for(&with_unit, dimension).map_err(|e| format!("--{flag}: {e}"))
+}
+
+fn si(flag: &str, text: &str, dimension: Dimension, default_unit: &str) -> Result<f64, Usage> {
+    quantity(flag, text, dimension, default_unit)
+        .map(|q| q.si_difference())
+        .map_err(Usage)
+}
+
+/// A list "a, b, c unit": items without a unit take the unit of the last item.
+fn list(
+    flag: &str,
+    text: &str,
+    dimension: Dimension,
+    default_unit: &str,
+) -> Result<Vec<f64>, Usage> {
+    let parts: Vec<&str> = text
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    let last_unit = parts
+        .last()
+        .and_then(|p| {
+            p.split_once(char::is_whitespace)
+                .map(|(_, u)| u.trim().to_string())
+        })
+        .unwrap_or_else(|| default_unit.to_string());
+    if parts.is_empty() {
+        return Err(Usage(format!("--{flag}: the list is empty")));
+    }
+    parts
+        .iter()
+        .map(|p| si(flag, p, dimension, &last_unit))
+        .collect()
+}
+
+fn required<'a>(flag: &str, v: &'a Option<String>, scene: &str) -> Result<&'a str, Usage> {
+    v.as_deref()
+        .ok_or_else(|| Usage(format!("--{flag} is required for the {scene} scene")))
+}
+
+fn profile(text: &str) -> Result<Vec<TemperatureLeg>, Usage> {
+    let bad = |leg: &str| {
+        Usage(format!(
+            "--profile: `{leg}` is not `dwell DURATION`, `ramp TEMP at RATE` or `step TEMP for DURATION`"
+        ))
+    };
+    let mut legs = Vec::new();
+    for leg in text.split(';').map(str::trim).filter(|s| !s.is_empty()) {
+        let (word, rest) = leg
+            .split_once(char::is_whitespace)
+            .ok_or_else(|| bad(leg))?;
+        let celsius = |t: &str| -> Result<f64, Usage> {
+            let q = quantity("profile", t, Dimension::TEMPERATURE, "degC").map_err(Usage)?;
+            Ok(q.si() - 273.15)
+        };
+        legs.push(match word {
+            "dwell" => TemperatureLeg::Dwell {
+                duration: si("profile", rest, Dimension::TIME, "s")?,
+            },
+            "ramp" => {
+                let (to, rate) = rest.split_once(" at ").ok_or_else(|| bad(leg))?;
+                TemperatureLeg::Ramp {
+                    to_c: celsius(to)?,
+                    rate: si("profile", rate, Dimension::TEMPERATURE_RATE, "degC/min")?,
+                }
+            }
+            "step" => {
+                let (to, duration) = rest.split_once(" for ").ok_or_else(|| bad(leg))?;
+                TemperatureLeg::Step {
+                    to_c: celsius(to)?,
+                    duration: si("profile", duration, Dimension::TIME, "s")?,
+                }
+            }
+            _ => return Err(bad(leg)),
+        });
+    }
+    Ok(legs)
+}
+
+fn scene(a: &RunArgs) -> Result<Scene, Usage> {
+    use Dimension as D;
+    let duration = |scene: &str| -> Result<f64, Usage> {
+        si(
+            "duration",
+            required("duration", &a.duration, scene)?,
+            D::TIME,
+            "s",
+        )
+    };
+    let orientation = || Orientation::parse(&a.orientation).map_err(|e| Usage(e.to_string()));
+    Ok(match a.scene {
+        SceneName::Drift => Scene::Drift {
+            orientation: orientation()?,
+            duration: duration("drift")?,
+        },
+        SceneName::ScaleFactor => Scene::ScaleFactor {
+            rates: list(
+                "rates",
+                required("rates", &a.rates, "scale-factor")?,
+                D::ANGULAR_RATE,
+                "deg/s",
+            )?,
+            revolutions: a.revolutions,
+            measurements: a.measurements,
+            zero_rate_runs: a.zero_rate_runs,
+            zero_rate_duration: si("zero-rate-duration", &a.zero_rate_duration, D::TIME, "s")?,
+            tilt: si("table-tilt", &a.table_tilt, D::ANGLE, "deg")?,
+        },
+        SceneName::Misalignment => Scene::Misalignment {
+            table_rate: si(
+                "table-rate",
+                required("table-rate", &a.table_rate, "misalignment")?,
+                D::ANGULAR_RATE,
+                "deg/s",
+            )?,
+            revolutions: a.revolutions,
+        },
+        SceneName::Temperature => Scene::Temperature {
+            orientation: orientation()?,
+            legs: profile(required("profile", &a.profile, "temperature")?)?,
+        },
+        SceneName::Tilt => Scene::Tilt {
+            tilts: list(
+                "tilts",
+                required("tilts", &a.tilts, "tilt")?,
+                D::ANGLE,
+                "deg",
+            )?,
+            dwell: si("dwell", &a.dwell, D::TIME, "s")?,
+        },
+        SceneName::TurnOn => Scene::TurnOn {
+            table_rate: si(
+                "table-rate",
+                required("table-rate", &a.table_rate, "turn-on")?,
+                D::ANGULAR_RATE,
+                "deg/s",
+            )?,
+            duration: duration("turn-on")?,
+        },
+        SceneName::TransferFunction => Scene::TransferFunction {
+            amplitude: si(
+                "amplitude",
+                required("amplitude", &a.amplitude, "transfer-function")?,
+                D::ANGULAR_RATE,
+                "deg/s",
+            )?,
+            frequencies: list(
+                "frequencies",
+                required("frequencies", &a.frequencies, "transfer-function")?,
+                D::FREQUENCY,
+                "Hz",
+            )?,
+            cycles: a.cycles,
+        },
+    })
+}
+
+fn coefficients(a: &RunArgs, sample_rate: f64) -> Result<Coefficients, Usage> {
+    let vref = match &a.reference_voltage {
+        Some(t) => Some(si("reference-voltage", t, Dimension::VOLTAGE, "V")?),
+        None => None,
+    };
+    let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
+    let output = OutputType::from_name(&a.output_type, vref, kr, 1.0 / sample_rate)
+        .map_err(|e| Usage(format!("--output-type: {e}")))?;
+    let s0 = match (&output, &a.scale_factor) {
+        (OutputType::Rate, None) => 1.0,
+        (_, Some(t)) => {
+            text::scale_factor(&output, t).map_err(|e| Usage(format!("--scale-factor: {e}")))?
+        }
+        (_, None) => {
+            return Err(Usage(format!(
+                "--scale-factor is required for a {} output",
+                a.output_type
+            )));
+        }
+    };
+    let mut c = Coefficients::ideal(output, s0);
+    text::apply_coefficients(&mut c, &a.coefficients)
+        .map_err(|e| Usage(format!("--coefficients: {e}")))?;
+    text::apply_noise(&mut c, &a.noise).map_err(|e| Usage(format!("--noise: {e}")))?;
+    if let Some(b) = &a.bias {
+        c.bias = si("bias", b, Dimension::ANGULAR_RATE, "deg/h")?;
+    }
+    c.validate().map_err(|e| Usage(e.to_string()))?;
+    Ok(c)
+}
+
+/// The CSV columns of a scene beyond time, rate, output and true rate.
+struct Columns {
+    output: bool,
+    table_rate: bool,
+    temperature: bool,
+    accel: bool,
+    segment: bool,
+    position: bool,
+}
+
+impl Columns {
+    fn of(scene: &Scene, output: &OutputType) -> Columns {
+        let table = matches!(
+            scene,
+            Scene::ScaleFactor { .. }
+                | Scene::Misalignment { .. }
+                | Scene::TurnOn { .. }
+                | Scene::TransferFunction { .. }
+        );
+        Columns {
+            output: output.output_unit().is_some(),
+            table_rate: table,
+            temperature: matches!(scene, Scene::Temperature { .. } | Scene::ScaleFactor { .. }),
+            accel: matches!(scene, Scene::Tilt { .. } | Scene::ScaleFactor { .. }),
+            segment: !matches!(scene, Scene::Drift { .. } | Scene::TurnOn { .. }),
+            position: matches!(scene, Scene::Misalignment { .. }),
+        }
+    }
+
+    fn header(&self) -> String {
+        let mut h = vec!["time_s".to_string(), "rate".to_string()];
+        if self.output {
+            h.push("output".to_string());
+        }
+        h.push("true_rate".to_string());
+        if self.table_rate {
+            h.push("table_rate".to_string());
+        }
+        if self.temperature {
+            h.push("temperature_c".to_string());
+        }
+        if self.accel {
+            h.push("accel_ms2".to_string());
+        }
+        if self.segment {
+            h.push("segment".to_string());
+        }
+        if self.position {
+            h.push("position".to_string());
+            h.push("direction".to_string());
+        }
+        h.join(",")
+    }
+
+    fn row(&self, s: &Sample, unit: &Unit, out: &mut dyn Write) -> io::Result<()> {
+        write!(out, "{},{}", s.time_s, unit.from_si(s.rate))?;
+        if self.output {
+            write!(out, ",{}", s.output)?;
+        }
+        write!(out, ",{}", unit.from_si(s.true_rate))?;
+        if self.table_rate {
+            write!(out, ",{}", unit.from_si(s.table_rate))?;
+        }
+        if self.temperature {
+            write!(out, ",{}", s.temperature_c)?;
+        }
+        if self.accel {
+            write!(out, ",{}", s.accel_ms2)?;
+        }
+        if self.segment {
+            write!(out, ",{}", s.segment)?;
+        }
+        if self.position {
+            write!(
+                out,
+                ",{},{}",
+                s.position.unwrap_or(0),
+                s.direction.unwrap_or('+')
+            )?;
+        }
+        writeln!(out)
+    }
+}
+
+/// Writes to `path` through a temporary file in the same directory, renamed into place when
+/// complete; on failure the temporary file is removed and `path` is untouched.
+pub(super) fn write_atomically(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> Result<(), String>,
+) -> Result<(), String> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .ok_or_else(|| format!("{}: not a file name", path.display()))?;
+    let temp = dir.join(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| {
+        let file = fs::File::create(&temp)
+            .map_err(|e| format!("cannot create {}: {e}", temp.display()))?;
+        let mut w = BufWriter::new(file);
+        write(&mut w)?;
+        let file = w
+            .into_inner()
+            .map_err(|e| format!("cannot write {}: {}", path.display(), e.error()))?;
+        file.sync_all()
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        fs::rename(&temp, path).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(&temp);
+    }
+    result
+}
+
+enum Failure {
+    Usage(String),
+    Findings(String),
+}
+
+fn write_record(
+    sim: &Simulation,
+    a: &RunArgs,
+    unit: &Unit,
+    out: &mut dyn Write,
+) -> Result<(), Failure> {
+    let columns = Columns::of(sim.scene(), &sim.coefficients().output);
+    let format = a.output_format;
+    let io_error = |e: io::Error| e.to_string();
+    if format == OutputFormat::Csv {
+        writeln!(out, "{}", columns.header()).map_err(|e| Failure::Usage(e.to_string()))?;
+    }
+    let result = sim.run(a.seed, a.trial, 8192, |chunk| -> Result<(), String> {
+        match format {
+            OutputFormat::Csv => {
+                for s in chunk {
+                    columns.row(s, unit, out).map_err(io_error)?;
+                }
+            }
+            OutputFormat::F64le => {
+                for s in chunk {
+                    out.write_all(&unit.from_si(s.rate).to_le_bytes())
+                        .map_err(io_error)?;
+                }
+            }
+            OutputFormat::F32le => {
+                for s in chunk {
+                    out.write_all(&(unit.from_si(s.rate) as f32).to_le_bytes())
+                        .map_err(io_error)?;
+                }
+            }
+        }
+        Ok(())
+    });
+    match result {
+        Ok(()) => out.flush().map_err(|e| Failure::Usage(e.to_string())),
+        Err(RunError::Sim(e)) => Err(Failure::Findings(e.to_string())),
+        Err(RunError::Sink(e)) => Err(Failure::Usage(e)),
+    }
+}
+
+fn modeled(sim: &Simulation) -> String {
+    let mut terms: Vec<&str> = sim.modeled().iter().map(|t| t.symbol()).collect();
+    if sim.models_bandwidth() {
+        terms.push("bandwidth");
+    }
+    if sim.modeled().contains(&Term::RandomDrift) {
+        let n = &sim.coefficients().noise;
+        let parts: Vec<&str> = [
+            (n.n > 0.0, "N"),
+            (n.b > 0.0, "B"),
+            (n.k > 0.0, "K"),
+            (n.r != 0.0, "R"),
+            (n.q > 0.0, "Q"),
+            (!n.markov.is_empty(), "Markov"),
+        ]
+        .into_iter()
+        .filter_map(|(on, s)| on.then_some(s))
+        .collect();
+        return format!("{} (DR: {})", terms.join(", "), parts.join(", "));
+    }
+    terms.join(", ")
+}
+
+/// Runs `cvgspec simulate`.
+pub fn run(args: SimulateArgs) -> ExitCode {
+    if let Some(command) = args.command {
+        match command {}
+    }
+    let a = args.run;
+    let prepared = (|| -> Result<(Simulation, Unit), Usage> {
+        let sample_rate = si("sample-rate", &a.sample_rate, Dimension::FREQUENCY, "Hz")?;
+        let c = coefficients(&a, sample_rate)?;
+        let unit = Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE)
+            .map_err(|e| Usage(format!("--unit: {e}")))?;
+        let latitude = si("latitude", &a.latitude, Dimension::ANGLE, "deg")?;
+        let kelvin = |flag: &str, t: &str| -> Result<f64, Usage> {
+            quantity(flag, t, Dimension::TEMPERATURE, "degC")
+                .map(|q| q.si() - 273.15)
+                .map_err(Usage)
+        };
+        let conditions = Conditions {
+            latitude,
+            temperature_c: kelvin("temperature", &a.temperature)?,
+            reference_temperature_c: kelvin("reference-temperature", &a.reference_temperature)?,
+            ..Conditions::default()
+        };
+        let quantization = match a.quantize {
+            QuantizeMode::WhiteAngle => Quantization::WhiteAngleNoise,
+            QuantizeMode::Word => Quantization::OutputWord,
+        };
+        let sim = Simulation::new(&c, &scene(&a)?, &conditions, sample_rate, quantization)
+            .map_err(|e| Usage(e.to_string()))?;
+        Ok((sim, unit))
+    })();
+    let (sim, unit) = match prepared {
+        Ok(p) => p,
+        Err(Usage(m)) => {
+            eprintln!("error: {m}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
+    let summary = format!(
+        "{} scene, {} samples; modeled: {}",
+        sim.scene().name(),
+        sim.samples(),
+        modeled(&sim)
+    );
+    let result = match &a.output {
+        Some(path) => {
+            let mut failure = None;
+            let written = write_atomically(path, |w| {
+                write_record(&sim, &a, &unit, w).map_err(|f| {
+                    let m = match &f {
+                        Failure::Usage(m) | Failure::Findings(m) => m.clone(),
+                    };
+                    failure = Some(f);
+                    m
+                })
+            });
+            match (written, failure) {
+                (Ok(()), _) => {
+                    println!("wrote {}: {summary}", path.display());
+                    Ok(())
+                }
+                (Err(_), Some(f)) => Err(f),
+                (Err(m), None) => Err(Failure::Usage(m)),
+            }
+        }
+        None => {
+            eprintln!("{summary}");
+            let stdout = io::stdout();
+            let mut lock = BufWriter::new(stdout.lock());
+            match write_record(&sim, &a, &unit, &mut lock) {
+                // A closed pipe (`| head`) is not an error.
+                Err(Failure::Usage(m)) if m.contains("Broken pipe") => Ok(()),
+                other => other,
+            }
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(EXIT_USAGE)
+        }
+        Err(Failure::Findings(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(EXIT_FINDINGS)
+        }
+    }
+}
