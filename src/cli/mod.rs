@@ -23,7 +23,7 @@ enum Command {
     /// Simulate a gyro record: the 8.3 model equation in a Part II test scene.
     Simulate(Box<simulate::SimulateArgs>),
     /// Evaluate the 8.3 model equation: output, each term, and the worst case over ranges.
-    Eval(eval::EvalArgs),
+    Eval(Box<eval::EvalArgs>),
 }
 
 /// Exit code for findings in the input (a specification error, bad data).
@@ -43,6 +43,6 @@ pub fn main() -> ExitCode {
     };
     match cli.command {
         Command::Simulate(args) => simulate::run(*args),
-        Command::Eval(args) => eval::run(args),
+        Command::Eval(args) => eval::run(*args),
     }
 }
