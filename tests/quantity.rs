@@ -328,10 +328,16 @@ fn dimension_names_for_messages() {
         name("(deg/h)/(g^2/Hz)"),
         "angular rate per acceleration spectral density"
     );
+    // (°/√h)/(g/√Hz) of 5.3.3.1.2 l) reduces to the dimension of (°/h)/g: angle·length^-1·time.
     assert_eq!(
         name("(deg/sqrt(h))/(g/sqrt(Hz))"),
-        "angle random walk per acceleration noise density"
+        "angular rate per acceleration"
     );
+    assert_eq!(
+        name("(deg/h)/(g/sqrt(Hz))"),
+        "angular rate per acceleration noise density"
+    );
+    assert_eq!(name("(deg/sqrt(h))/V"), "angle random walk per voltage");
     assert_eq!(name("ppm/degC"), "inverse temperature");
     assert_eq!(name("V/degC"), "voltage per temperature");
     assert_eq!(name("deg/sqrt(h)"), "angle·time^-1/2");

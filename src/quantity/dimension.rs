@@ -252,10 +252,10 @@ const QUOTIENT_NUMERATORS: [(Dimension, &str); 7] = [
     (Dimension::ANGULAR_RATE, "angular rate"),
     (Dimension::ANGLE, "angle"),
     (Dimension::ANGLE_RANDOM_WALK, "angle random walk"),
+    (Dimension::DIMENSIONLESS, ""),
     (Dimension::COUNT, "count"),
     (Dimension::VOLTAGE, "voltage"),
     (Dimension::FREQUENCY, "frequency"),
-    (Dimension::DIMENSIONLESS, ""),
 ];
 
 /// Denominators of those quotients: the inputs a gyro is sensitive to, and its output quantities.
