@@ -383,6 +383,28 @@ fn quantity_si_and_back() {
 }
 
 #[test]
+fn conversion_between_units_of_one_dimension() {
+    let q = Quantity::parse("1 deg/s").unwrap();
+    assert_eq!(
+        q.to_unit(&unit("deg/h")).unwrap().value(),
+        PI / 180.0 / (PI / 180.0 / 3600.0)
+    );
+    // 0 degC is 273.15 K: conversion between temperature scales is absolute.
+    assert_eq!(
+        Quantity::parse("0 degC")
+            .unwrap()
+            .to_unit(&unit("K"))
+            .unwrap()
+            .value(),
+        273.15
+    );
+    assert!(matches!(
+        q.to_unit(&unit("Hz")),
+        Err(QuantityError::WrongDimension { .. })
+    ));
+}
+
+#[test]
 fn mapping_forms_equal_compact_forms() {
     assert_eq!(
         Quantity::from_parts(490.0, "deg/s").unwrap(),
@@ -733,6 +755,7 @@ const UNITS: &[&str] = &[
     "W/m^2",
     "1/cm^2",
     "LSB",
+    "1",
 ];
 
 fn unit_strategy() -> impl Strategy<Value = Unit> {
@@ -787,6 +810,32 @@ proptest! {
         let tol_unit = if relative && !u.is_absolute_temperature() { Some(unit("ppm")) } else { None };
         let t = Tolerance::from_numbers(
             Number::from_value(n), Number::from_value(p), Number::from_value(m), u.clone(), tol_unit,
+        ).unwrap();
+        prop_assert_eq!(Tolerance::parse_for(&t.to_string(), u.dimension()).unwrap(), t);
+    }
+
+    #[test]
+    fn mixed_unit_texts_round_trip(
+        a in value_strategy(),
+        b in value_strategy(),
+        p in 0.0f64..1e6,
+        m in 0.0f64..1e6,
+        pair in proptest::sample::select(&[
+            ("1", "ppm"), ("ppm", "1"), ("%", "ppm"), ("degC", "K"), ("deg/s", "rad/s"), ("g", "m/s^2"),
+        ][..]),
+    ) {
+        // Ends or parts in two units of one dimension: each keeps its own unit through text.
+        let (u, v) = (unit(pair.0), unit(pair.1));
+        let (qa, qb) = (Quantity::new(a, u.clone()), Quantity::new(b, v.clone()));
+        let (low, high) = if qa.si() <= qb.si() { (qa, qb) } else { (qb, qa) };
+        let r = Range::from_quantities(low, high).unwrap();
+        prop_assert_eq!(Range::parse_for(&r.to_string(), u.dimension()).unwrap(), r);
+        let t = Tolerance::from_quantities(
+            Quantity::new(a, u.clone()), Quantity::new(p, v.clone()), Quantity::new(m, v.clone()),
+        ).unwrap();
+        prop_assert_eq!(Tolerance::parse_for(&t.to_string(), u.dimension()).unwrap(), t);
+        let t = Tolerance::from_quantities(
+            Quantity::new(a, u.clone()), Quantity::new(p, v.clone()), Quantity::new(m, u.clone()),
         ).unwrap();
         prop_assert_eq!(Tolerance::parse_for(&t.to_string(), u.dimension()).unwrap(), t);
     }

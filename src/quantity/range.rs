@@ -6,7 +6,7 @@ use super::dimension::Dimension;
 use super::error::QuantityError;
 use super::number::Number;
 use super::unit::Unit;
-use super::value::{self, Quantity};
+use super::value::{self, Explicit, Quantity};
 
 /// A closed range `low .. high`; a missing unit on one end is the other end's.
 #[derive(Clone, Debug, PartialEq)]
@@ -177,7 +177,7 @@ impl fmt::Display for Range {
         if self.low.unit == self.high.unit {
             write!(f, "{} .. {}", self.low.number, self.high)
         } else {
-            write!(f, "{} .. {}", self.low, self.high)
+            write!(f, "{} .. {}", Explicit(&self.low), Explicit(&self.high))
         }
     }
 }

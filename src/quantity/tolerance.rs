@@ -11,7 +11,7 @@ use super::error::QuantityError;
 use super::number::Number;
 use super::range::strip_plus_minus;
 use super::unit::Unit;
-use super::value::{self, Quantity};
+use super::value::{self, Explicit, Quantity};
 
 /// Nominal, plus and minus half-widths (both non-negative; `minus` is the size below nominal).
 #[derive(Clone, Debug, PartialEq)]
@@ -323,8 +323,14 @@ impl fmt::Display for Tolerance {
                 "{} +{}/-{}",
                 self.nominal.number, self.plus.number, self.minus
             ),
-            (false, true) => write!(f, "{} ± {}", self.nominal, self.plus),
-            (false, false) => write!(f, "{} +{}/-{}", self.nominal, self.plus, self.minus),
+            (false, true) => write!(f, "{} ± {}", Explicit(&self.nominal), Explicit(&self.plus)),
+            (false, false) => write!(
+                f,
+                "{} +{}/-{}",
+                Explicit(&self.nominal),
+                Explicit(&self.plus),
+                Explicit(&self.minus)
+            ),
         }
     }
 }

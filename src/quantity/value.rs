@@ -89,6 +89,19 @@ impl Quantity {
     pub fn dimension(&self) -> Dimension {
         self.unit.dimension()
     }
+
+    /// The same quantity expressed in `unit` (through SI; absolute for degC), or a
+    /// [`QuantityError::WrongDimension`] when `unit` measures something else.
+    pub fn to_unit(&self, unit: &Unit) -> Result<Quantity, QuantityError> {
+        if unit.dimension() != self.dimension() {
+            return Err(QuantityError::WrongDimension {
+                found: self.to_string(),
+                found_dimension: self.dimension(),
+                expected: unit.dimension(),
+            });
+        }
+        Ok(Quantity::from_si(self.si(), unit.clone()))
+    }
 }
 
 impl fmt::Display for Quantity {
@@ -99,6 +112,16 @@ impl fmt::Display for Quantity {
         } else {
             write!(f, "{} {}", self.number, self.unit)
         }
+    }
+}
+
+/// Writes a quantity with its unit always spelled out, "1" included, for compound texts (ranges,
+/// tolerances) where a bare number would take its unit from the other parts when read back.
+pub(crate) struct Explicit<'a>(pub &'a Quantity);
+
+impl fmt::Display for Explicit<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} {}", self.0.number, self.0.unit)
     }
 }
 
