@@ -346,6 +346,29 @@ fn dimension_names_for_messages() {
     assert_eq!(Dimension::ANGULAR_RATE.to_string(), "angular rate");
 }
 
+#[test]
+fn unicode_notation_for_documents() {
+    for (written, typographic) in [
+        ("deg/sqrt(h)", "°/√h"),
+        ("(deg/h)/sqrt(Hz)", "(°/h)/√Hz"),
+        ("m/s^2", "m/s²"),
+        ("urad", "µrad"),
+        ("degC", "°C"),
+        ("Mohm", "MΩ"),
+        ("m*s^-2", "m·s⁻²"),
+        ("(deg/h)/((m/s^2)^2/Hz)", "(°/h)/((m/s²)²/Hz)"),
+        ("sqrt(h)^3", "(√h)³"),
+        ("sqrt(m/s)", "√(m/s)"),
+        ("deg*h^-1/2", "°·h^-1/2"),
+        ("arcsec", "″"),
+    ] {
+        assert_eq!(unit(written).unicode(), typographic, "{written}");
+        let back = unit(typographic);
+        assert_eq!(back.si_factor(), unit(written).si_factor(), "{typographic}");
+        assert_eq!(back.dimension(), unit(written).dimension(), "{typographic}");
+    }
+}
+
 // ---------------------------------------------------------------- numbers and quantities
 
 #[test]
@@ -841,6 +864,14 @@ proptest! {
     }
 
     #[test]
+    fn unicode_spelling_reads_back_as_the_same_unit(u in unit_strategy()) {
+        let again = Unit::parse_for(u.unicode(), u.dimension()).unwrap();
+        prop_assert_eq!(again.si_factor().to_bits(), u.si_factor().to_bits());
+        prop_assert_eq!(again.to_si(1.0).to_bits(), u.to_si(1.0).to_bits());
+        prop_assert_eq!(again.canonical(), u.canonical());
+    }
+
+    #[test]
     fn canonical_units_are_fixed_points(u in unit_strategy()) {
         let again = Unit::parse_for(u.canonical(), u.dimension()).unwrap();
         prop_assert_eq!(again, u);
@@ -863,4 +894,27 @@ proptest! {
         let _ = Range::parse(&format!("1 .. 2 {s}"));
         let _ = Tolerance::parse(&format!("1 +2/-3 {s}"));
     }
+}
+
+#[test]
+fn huge_and_deep_inputs_are_rejected_quickly() {
+    // Budgets, not timers: unit texts over 256 bytes and expressions over 64 nodes are refused before
+    // any recursion, so these return errors at once instead of exhausting the stack.
+    let long_unit = "s*".repeat(500_000) + "s";
+    assert!(matches!(
+        Unit::parse(&long_unit),
+        Err(UnitError::Syntax { .. })
+    ));
+    let chain = "s*".repeat(100) + "s";
+    assert!(matches!(Unit::parse(&chain), Err(UnitError::Syntax { .. })));
+    let roots = "√".repeat(80) + "h";
+    assert!(matches!(Unit::parse(&roots), Err(UnitError::Syntax { .. })));
+    let digits = "9".repeat(1_000_000);
+    assert!(matches!(
+        Quantity::parse(&digits),
+        Err(QuantityError::NotFinite { .. })
+    ));
+    assert!(Range::parse(&format!("1 .. {long_unit}")).is_err());
+    assert!(Tolerance::parse(&format!("1 ± 2 {long_unit}")).is_err());
+    assert!(Statistic::parse(&"x".repeat(1_000_000)).is_err());
 }

@@ -51,6 +51,18 @@ const fn atom(
     }
 }
 
+impl Atom {
+    /// The typographic spelling: the first non-ASCII alias ("°", "µrad", "°C", "Ω"), else the
+    /// canonical one.
+    pub fn unicode(&self) -> &'static str {
+        self.aliases
+            .iter()
+            .find(|a| !a.is_ascii())
+            .copied()
+            .unwrap_or(self.canonical)
+    }
+}
+
 /// Standard gravity, 3rd CGPM (1901).
 pub(crate) const STANDARD_GRAVITY: f64 = 9.80665;
 /// One gram in kilograms.

@@ -12,6 +12,7 @@ use super::table::CELSIUS_OFFSET;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unit {
     canonical: String,
+    unicode: String,
     factor: f64,
     offset: f64,
     dimension: Dimension,
@@ -51,6 +52,7 @@ impl Unit {
         let (factor, dimension) = expr::evaluate(node, text, gram)?;
         Ok(Unit {
             canonical: expr::canonical(node),
+            unicode: expr::unicode(node),
             factor,
             offset: if expr::is_celsius_alone(node) {
                 CELSIUS_OFFSET
@@ -65,6 +67,7 @@ impl Unit {
     pub fn one() -> Unit {
         Unit {
             canonical: "1".to_string(),
+            unicode: "1".to_string(),
             factor: 1.0,
             offset: 0.0,
             dimension: Dimension::DIMENSIONLESS,
@@ -74,6 +77,12 @@ impl Unit {
     /// The canonical ASCII spelling: "deg/s", "deg/sqrt(h)", "(deg/h)/sqrt(Hz)", "degC", "ppm", "%".
     pub fn canonical(&self) -> &str {
         &self.canonical
+    }
+
+    /// The unit in typographic notation, for rendered documents: "°/√h", "(°/h)/√Hz", "m/s²", "µrad".
+    /// Parsing it gives a unit of the same factor and dimension.
+    pub fn unicode(&self) -> &str {
+        &self.unicode
     }
 
     pub fn dimension(&self) -> Dimension {
