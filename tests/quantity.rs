@@ -369,6 +369,17 @@ fn unicode_notation_for_documents() {
     }
 }
 
+#[test]
+fn same_unit_however_written() {
+    assert!(unit("deg/s/V").same_as(&unit("(°/s)/V")));
+    assert!(unit("(deg/h)/g").same_as(&unit("deg/(h*g)")));
+    assert!(unit("deg/sqrt(h)").same_as(&unit("deg*h^-1/2")));
+    assert!(unit("mbar").same_as(&unit("hPa")));
+    assert!(!unit("ppm").same_as(&unit("%")));
+    assert!(!unit("degC").same_as(&unit("K")));
+    assert!(!unit("Hz").same_as(&unit("1/s*rad")));
+}
+
 // ---------------------------------------------------------------- numbers and quantities
 
 #[test]

@@ -105,6 +105,17 @@ impl Unit {
         self.factor
     }
 
+    /// Whether `other` is the same unit however it was written ("deg/s/V" and "(°/s)/V", "(deg/h)/g"
+    /// and "deg/(h*g)"): same dimension, same offset, and factors equal to 1e-12 relative. The
+    /// tolerance covers the rounding of a few dozen multiplications and divisions (each at most half
+    /// an ulp, 1.1e-16) while distinct units of one dimension in the table differ by far more (mbar
+    /// and hPa are one unit; the closest distinct pair, atm and bar, differ by 1.3e-2).
+    pub fn same_as(&self, other: &Unit) -> bool {
+        self.dimension == other.dimension
+            && self.offset == other.offset
+            && (self.factor - other.factor).abs() <= 1e-12 * self.factor.max(other.factor)
+    }
+
     /// Whether this is an absolute temperature on the Celsius scale (degC alone).
     pub fn is_absolute_temperature(&self) -> bool {
         self.offset != 0.0
