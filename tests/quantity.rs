@@ -32,6 +32,87 @@ fn close_ulps(a: f64, b: f64, ulps: f64) -> bool {
 // ---------------------------------------------------------------- unit families
 
 #[test]
+fn every_spelling_the_contract_lists_parses() {
+    // QUANTITY_CONTRACT.md, doc comment of Unit::parse, in its order.
+    let listed = [
+        "deg/s",
+        "°/s",
+        "deg/h",
+        "(deg/h)/sqrt(Hz)",
+        "(°/h)/√Hz",
+        "°/√h",
+        "deg/sqrt(h)",
+        "(deg/s)/V",
+        "(deg/h)/LSB",
+        "ppm",
+        "%",
+        "ppm/degC",
+        "ppm/°C",
+        "(deg/h)/g",
+        "(deg/h)/(m/s^2)",
+        "(deg/h)/(m/s²)",
+        "(deg/h)/((m/s^2)^2/Hz)",
+        "(deg/h)/(g^2/Hz)",
+        "degC",
+        "°C",
+        "K",
+        "s",
+        "min",
+        "h",
+        "days",
+        "years",
+        "Hz",
+        "kHz",
+        "V",
+        "mV",
+        "ohm",
+        "Ω",
+        "Mohm",
+        "W",
+        "Pa",
+        "kPa",
+        "m",
+        "mm",
+        "cm",
+        "um",
+        "µm",
+        "nm",
+        "kg",
+        "g",
+        "m/s^2",
+        "rad",
+        "mrad",
+        "urad",
+        "µrad",
+        "\u{3bc}rad",
+        "deg",
+        "arcsec",
+        "″",
+        "\"",
+        "rad/s^2",
+        "cm^3/s",
+        "J/kg",
+        "rd(Si)",
+        "(J/kg)/s",
+        "mT",
+        "G",
+        "dB",
+        "W/m^2",
+        "kg/m^3",
+        "m/s",
+        "mm/h",
+        "LSB",
+        "pulse",
+        "1",
+    ];
+    for s in listed {
+        let u = Unit::parse(s).unwrap_or_else(|e| panic!("{s}: {e}"));
+        assert!(u.canonical().is_ascii(), "{s} -> {}", u.canonical());
+    }
+    assert_eq!(unit("\u{3bc}rad"), unit("\u{b5}rad"));
+}
+
+#[test]
 fn angular_rate_units_are_exact() {
     // 1 deg/h = π/180/3600 rad/s: the same f64 operations in the same order, so bit-identical.
     assert_eq!(si_factor("deg/h"), PI / 180.0 / 3600.0);
@@ -670,6 +751,14 @@ fn wrong_dimensions_name_both_dimensions() {
         Tolerance::parse("0 deg/h ± 2 V"),
         Err(QuantityError::WrongDimension { .. })
     ));
+    // A nominal without a unit cannot take one from a relative tolerance.
+    assert_eq!(
+        Tolerance::parse_for("10 ± 500 ppm", unit("(deg/s)/V").dimension()),
+        Err(QuantityError::MissingUnit {
+            found: "10".to_string(),
+            expected: unit("(deg/s)/V").dimension()
+        })
+    );
     // A relative tolerance of an absolute temperature has no meaning.
     assert!(matches!(
         Tolerance::parse("23 degC ± 1 %"),

@@ -1,6 +1,7 @@
 //! A range of values: "-40 .. 85 degC", "-40 to 85 degC", "±490 deg/s" (symmetric).
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::QuantityError;
@@ -179,5 +180,13 @@ impl fmt::Display for Range {
         } else {
             write!(f, "{} .. {}", Explicit(&self.low), Explicit(&self.high))
         }
+    }
+}
+
+impl FromStr for Range {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Range, QuantityError> {
+        Range::parse(s)
     }
 }

@@ -2,6 +2,7 @@
 //! "[maximum spread, 1σ, …]" and 5.3.3.1.1 b) "[peak-to-peak, 1σ, …]".
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::error::QuantityError;
 use super::suggest;
@@ -105,5 +106,13 @@ fn normalize(s: &str) -> String {
 impl fmt::Display for Statistic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.canonical())
+    }
+}
+
+impl FromStr for Statistic {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Statistic, QuantityError> {
+        Statistic::parse(s)
     }
 }

@@ -5,6 +5,7 @@
 //! of IEEE 1431-2004 5.3.2, "[(°/s)/V, …] ± [ppm, %, …]".
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::QuantityError;
@@ -79,14 +80,20 @@ impl Tolerance {
         } else {
             minus_unit
         };
-        let nominal_unit_text = if nominal_unit_text.is_empty() {
-            plus_unit
-        } else {
-            nominal_unit_text
-        };
-        let nominal_whole = &t[..t.len() - operator.len()];
+        let nominal_whole = t[..t.len() - operator.len()].trim();
         let nominal_unit = match expected {
+            Some(d) if nominal_unit_text.is_empty() => {
+                // Inherited from the tolerance; a relative tolerance (ppm, %) gives no unit to inherit.
+                value::unit_for(plus_unit, d, nominal_whole).map_err(|e| match e {
+                    QuantityError::WrongDimension { .. } => QuantityError::MissingUnit {
+                        found: nominal_whole.to_string(),
+                        expected: d,
+                    },
+                    other => other,
+                })?
+            }
             Some(d) => value::unit_for(nominal_unit_text, d, nominal_whole)?,
+            None if nominal_unit_text.is_empty() => parse_unit(plus_unit)?,
             None => parse_unit(nominal_unit_text)?,
         };
         let plus = tolerance_unit(plus_unit, &nominal_unit, expected, t)?;
@@ -332,5 +339,13 @@ impl fmt::Display for Tolerance {
                 Explicit(&self.minus)
             ),
         }
+    }
+}
+
+impl FromStr for Tolerance {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Tolerance, QuantityError> {
+        Tolerance::parse(s)
     }
 }

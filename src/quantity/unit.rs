@@ -2,6 +2,7 @@
 //! and its dimension.
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::UnitError;
@@ -75,6 +76,8 @@ impl Unit {
     }
 
     /// The canonical ASCII spelling: "deg/s", "deg/sqrt(h)", "(deg/h)/sqrt(Hz)", "degC", "ppm", "%".
+    /// The gram and standard gravity are both spelled "g": read a canonical spelling back with
+    /// [`Unit::parse_for`] and the dimension to get the same unit.
     pub fn canonical(&self) -> &str {
         &self.canonical
     }
@@ -130,5 +133,13 @@ impl Unit {
 impl fmt::Display for Unit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.canonical)
+    }
+}
+
+impl FromStr for Unit {
+    type Err = UnitError;
+
+    fn from_str(s: &str) -> Result<Unit, UnitError> {
+        Unit::parse(s)
     }
 }

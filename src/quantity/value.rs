@@ -1,6 +1,7 @@
 //! A quantity: a number in the writer's unit, computed with in SI.
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::{QuantityError, UnitError};
@@ -194,4 +195,12 @@ pub(crate) fn unit_for(
         },
         other => QuantityError::Unit(other),
     })
+}
+
+impl FromStr for Quantity {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Quantity, QuantityError> {
+        Quantity::parse(s)
+    }
 }
