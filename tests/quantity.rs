@@ -271,6 +271,7 @@ fn time_frequency_and_electrical_units() {
     assert_eq!(unit("W").dimension(), Dimension::POWER);
     assert_eq!(unit("V*A").dimension(), Dimension::POWER);
     assert_eq!(unit("µA").canonical(), "uA");
+    assert_eq!(si_factor("nA"), 1e-9);
 }
 
 #[test]

@@ -132,6 +132,7 @@ pub(crate) static ATOMS: &[Atom] = &[
     atom("A", &[], 1.0, D::CURRENT),
     atom("mA", &[], 1e-3, D::CURRENT),
     atom("uA", &["µA", "μA"], 1e-6, D::CURRENT),
+    atom("nA", &[], 1e-9, D::CURRENT),
     atom("V", &["volt", "volts"], 1.0, D::VOLTAGE),
     atom("kV", &[], 1e3, D::VOLTAGE),
     atom("mV", &[], 1e-3, D::VOLTAGE),
