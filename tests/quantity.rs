@@ -32,6 +32,87 @@ fn close_ulps(a: f64, b: f64, ulps: f64) -> bool {
 // ---------------------------------------------------------------- unit families
 
 #[test]
+fn every_spelling_the_contract_lists_parses() {
+    // QUANTITY_CONTRACT.md, doc comment of Unit::parse, in its order.
+    let listed = [
+        "deg/s",
+        "°/s",
+        "deg/h",
+        "(deg/h)/sqrt(Hz)",
+        "(°/h)/√Hz",
+        "°/√h",
+        "deg/sqrt(h)",
+        "(deg/s)/V",
+        "(deg/h)/LSB",
+        "ppm",
+        "%",
+        "ppm/degC",
+        "ppm/°C",
+        "(deg/h)/g",
+        "(deg/h)/(m/s^2)",
+        "(deg/h)/(m/s²)",
+        "(deg/h)/((m/s^2)^2/Hz)",
+        "(deg/h)/(g^2/Hz)",
+        "degC",
+        "°C",
+        "K",
+        "s",
+        "min",
+        "h",
+        "days",
+        "years",
+        "Hz",
+        "kHz",
+        "V",
+        "mV",
+        "ohm",
+        "Ω",
+        "Mohm",
+        "W",
+        "Pa",
+        "kPa",
+        "m",
+        "mm",
+        "cm",
+        "um",
+        "µm",
+        "nm",
+        "kg",
+        "g",
+        "m/s^2",
+        "rad",
+        "mrad",
+        "urad",
+        "µrad",
+        "\u{3bc}rad",
+        "deg",
+        "arcsec",
+        "″",
+        "\"",
+        "rad/s^2",
+        "cm^3/s",
+        "J/kg",
+        "rd(Si)",
+        "(J/kg)/s",
+        "mT",
+        "G",
+        "dB",
+        "W/m^2",
+        "kg/m^3",
+        "m/s",
+        "mm/h",
+        "LSB",
+        "pulse",
+        "1",
+    ];
+    for s in listed {
+        let u = Unit::parse(s).unwrap_or_else(|e| panic!("{s}: {e}"));
+        assert!(u.canonical().is_ascii(), "{s} -> {}", u.canonical());
+    }
+    assert_eq!(unit("\u{3bc}rad"), unit("\u{b5}rad"));
+}
+
+#[test]
 fn angular_rate_units_are_exact() {
     // 1 deg/h = π/180/3600 rad/s: the same f64 operations in the same order, so bit-identical.
     assert_eq!(si_factor("deg/h"), PI / 180.0 / 3600.0);
@@ -190,6 +271,7 @@ fn time_frequency_and_electrical_units() {
     assert_eq!(unit("W").dimension(), Dimension::POWER);
     assert_eq!(unit("V*A").dimension(), Dimension::POWER);
     assert_eq!(unit("µA").canonical(), "uA");
+    assert_eq!(si_factor("nA"), 1e-9);
 }
 
 #[test]
@@ -328,16 +410,56 @@ fn dimension_names_for_messages() {
         name("(deg/h)/(g^2/Hz)"),
         "angular rate per acceleration spectral density"
     );
+    // (°/√h)/(g/√Hz) of 5.3.3.1.2 l) reduces to the dimension of (°/h)/g: angle·length^-1·time.
     assert_eq!(
         name("(deg/sqrt(h))/(g/sqrt(Hz))"),
-        "angle random walk per acceleration noise density"
+        "angular rate per acceleration"
     );
+    assert_eq!(
+        name("(deg/h)/(g/sqrt(Hz))"),
+        "angular rate per acceleration noise density"
+    );
+    assert_eq!(name("(deg/sqrt(h))/V"), "angle random walk per voltage");
     assert_eq!(name("ppm/degC"), "inverse temperature");
     assert_eq!(name("V/degC"), "voltage per temperature");
     assert_eq!(name("deg/sqrt(h)"), "angle·time^-1/2");
     // No named quotient: the formula over base dimensions, angle first.
     assert_eq!(name("deg*m^3"), "angle·length^3");
     assert_eq!(Dimension::ANGULAR_RATE.to_string(), "angular rate");
+}
+
+#[test]
+fn unicode_notation_for_documents() {
+    for (written, typographic) in [
+        ("deg/sqrt(h)", "°/√h"),
+        ("(deg/h)/sqrt(Hz)", "(°/h)/√Hz"),
+        ("m/s^2", "m/s²"),
+        ("urad", "µrad"),
+        ("degC", "°C"),
+        ("Mohm", "MΩ"),
+        ("m*s^-2", "m·s⁻²"),
+        ("(deg/h)/((m/s^2)^2/Hz)", "(°/h)/((m/s²)²/Hz)"),
+        ("sqrt(h)^3", "(√h)³"),
+        ("sqrt(m/s)", "√(m/s)"),
+        ("deg*h^-1/2", "°·h^-1/2"),
+        ("arcsec", "″"),
+    ] {
+        assert_eq!(unit(written).unicode(), typographic, "{written}");
+        let back = unit(typographic);
+        assert_eq!(back.si_factor(), unit(written).si_factor(), "{typographic}");
+        assert_eq!(back.dimension(), unit(written).dimension(), "{typographic}");
+    }
+}
+
+#[test]
+fn same_unit_however_written() {
+    assert!(unit("deg/s/V").same_as(&unit("(°/s)/V")));
+    assert!(unit("(deg/h)/g").same_as(&unit("deg/(h*g)")));
+    assert!(unit("deg/sqrt(h)").same_as(&unit("deg*h^-1/2")));
+    assert!(unit("mbar").same_as(&unit("hPa")));
+    assert!(!unit("ppm").same_as(&unit("%")));
+    assert!(!unit("degC").same_as(&unit("K")));
+    assert!(!unit("Hz").same_as(&unit("1/s*rad")));
 }
 
 // ---------------------------------------------------------------- numbers and quantities
@@ -374,6 +496,28 @@ fn quantity_si_and_back() {
     assert_eq!(Quantity::parse(&computed.to_string()).unwrap(), computed);
     assert_eq!(format_sig(0.1 + 0.2, 2), "0.30");
     assert_eq!(format_shortest(1e-9), "1e-9");
+}
+
+#[test]
+fn conversion_between_units_of_one_dimension() {
+    let q = Quantity::parse("1 deg/s").unwrap();
+    assert_eq!(
+        q.to_unit(&unit("deg/h")).unwrap().value(),
+        PI / 180.0 / (PI / 180.0 / 3600.0)
+    );
+    // 0 degC is 273.15 K: conversion between temperature scales is absolute.
+    assert_eq!(
+        Quantity::parse("0 degC")
+            .unwrap()
+            .to_unit(&unit("K"))
+            .unwrap()
+            .value(),
+        273.15
+    );
+    assert!(matches!(
+        q.to_unit(&unit("Hz")),
+        Err(QuantityError::WrongDimension { .. })
+    ));
 }
 
 #[test]
@@ -608,6 +752,14 @@ fn wrong_dimensions_name_both_dimensions() {
         Tolerance::parse("0 deg/h ± 2 V"),
         Err(QuantityError::WrongDimension { .. })
     ));
+    // A nominal without a unit cannot take one from a relative tolerance.
+    assert_eq!(
+        Tolerance::parse_for("10 ± 500 ppm", unit("(deg/s)/V").dimension()),
+        Err(QuantityError::MissingUnit {
+            found: "10".to_string(),
+            expected: unit("(deg/s)/V").dimension()
+        })
+    );
     // A relative tolerance of an absolute temperature has no meaning.
     assert!(matches!(
         Tolerance::parse("23 degC ± 1 %"),
@@ -727,6 +879,7 @@ const UNITS: &[&str] = &[
     "W/m^2",
     "1/cm^2",
     "LSB",
+    "1",
 ];
 
 fn unit_strategy() -> impl Strategy<Value = Unit> {
@@ -786,6 +939,40 @@ proptest! {
     }
 
     #[test]
+    fn mixed_unit_texts_round_trip(
+        a in value_strategy(),
+        b in value_strategy(),
+        p in 0.0f64..1e6,
+        m in 0.0f64..1e6,
+        pair in proptest::sample::select(&[
+            ("1", "ppm"), ("ppm", "1"), ("%", "ppm"), ("degC", "K"), ("deg/s", "rad/s"), ("g", "m/s^2"),
+        ][..]),
+    ) {
+        // Ends or parts in two units of one dimension: each keeps its own unit through text.
+        let (u, v) = (unit(pair.0), unit(pair.1));
+        let (qa, qb) = (Quantity::new(a, u.clone()), Quantity::new(b, v.clone()));
+        let (low, high) = if qa.si() <= qb.si() { (qa, qb) } else { (qb, qa) };
+        let r = Range::from_quantities(low, high).unwrap();
+        prop_assert_eq!(Range::parse_for(&r.to_string(), u.dimension()).unwrap(), r);
+        let t = Tolerance::from_quantities(
+            Quantity::new(a, u.clone()), Quantity::new(p, v.clone()), Quantity::new(m, v.clone()),
+        ).unwrap();
+        prop_assert_eq!(Tolerance::parse_for(&t.to_string(), u.dimension()).unwrap(), t);
+        let t = Tolerance::from_quantities(
+            Quantity::new(a, u.clone()), Quantity::new(p, v.clone()), Quantity::new(m, u.clone()),
+        ).unwrap();
+        prop_assert_eq!(Tolerance::parse_for(&t.to_string(), u.dimension()).unwrap(), t);
+    }
+
+    #[test]
+    fn unicode_spelling_reads_back_as_the_same_unit(u in unit_strategy()) {
+        let again = Unit::parse_for(u.unicode(), u.dimension()).unwrap();
+        prop_assert_eq!(again.si_factor().to_bits(), u.si_factor().to_bits());
+        prop_assert_eq!(again.to_si(1.0).to_bits(), u.to_si(1.0).to_bits());
+        prop_assert_eq!(again.canonical(), u.canonical());
+    }
+
+    #[test]
     fn canonical_units_are_fixed_points(u in unit_strategy()) {
         let again = Unit::parse_for(u.canonical(), u.dimension()).unwrap();
         prop_assert_eq!(again, u);
@@ -808,4 +995,27 @@ proptest! {
         let _ = Range::parse(&format!("1 .. 2 {s}"));
         let _ = Tolerance::parse(&format!("1 +2/-3 {s}"));
     }
+}
+
+#[test]
+fn huge_and_deep_inputs_are_rejected_quickly() {
+    // Budgets, not timers: unit texts over 256 bytes and expressions over 64 nodes are refused before
+    // any recursion, so these return errors at once instead of exhausting the stack.
+    let long_unit = "s*".repeat(500_000) + "s";
+    assert!(matches!(
+        Unit::parse(&long_unit),
+        Err(UnitError::Syntax { .. })
+    ));
+    let chain = "s*".repeat(100) + "s";
+    assert!(matches!(Unit::parse(&chain), Err(UnitError::Syntax { .. })));
+    let roots = "√".repeat(80) + "h";
+    assert!(matches!(Unit::parse(&roots), Err(UnitError::Syntax { .. })));
+    let digits = "9".repeat(1_000_000);
+    assert!(matches!(
+        Quantity::parse(&digits),
+        Err(QuantityError::NotFinite { .. })
+    ));
+    assert!(Range::parse(&format!("1 .. {long_unit}")).is_err());
+    assert!(Tolerance::parse(&format!("1 ± 2 {long_unit}")).is_err());
+    assert!(Statistic::parse(&"x".repeat(1_000_000)).is_err());
 }
