@@ -730,7 +730,7 @@ fn wrong_dimensions_name_both_dimensions() {
     );
     assert_eq!(
         e.to_string(),
-        "\"490 Hz\" measures frequency, but angular rate is expected"
+        "\"490 Hz\" measures frequency, but a unit of angular rate is expected"
     );
     assert!(matches!(
         Unit::parse_for("deg/h", Dimension::ANGLE_RANDOM_WALK),
@@ -761,10 +761,12 @@ fn wrong_dimensions_name_both_dimensions() {
         })
     );
     // A relative tolerance of an absolute temperature has no meaning.
-    assert!(matches!(
+    assert_eq!(
         Tolerance::parse("23 degC ± 1 %"),
-        Err(QuantityError::WrongDimension { .. })
-    ));
+        Err(QuantityError::RelativeTemperatureTolerance {
+            found: "1 %".to_string()
+        })
+    );
 }
 
 #[test]
@@ -1018,4 +1020,109 @@ fn huge_and_deep_inputs_are_rejected_quickly() {
     assert!(Range::parse(&format!("1 .. {long_unit}")).is_err());
     assert!(Tolerance::parse(&format!("1 ± 2 {long_unit}")).is_err());
     assert!(Statistic::parse(&"x".repeat(1_000_000)).is_err());
+}
+
+#[test]
+fn error_messages_read_as_sentences() {
+    // One line per bad input: what the writer wrote and the sentence they get. A wording change shows
+    // in review as a snapshot diff.
+    let sf = unit("(deg/s)/V").dimension();
+    let cases: Vec<(&str, String)> = vec![
+        (
+            "unit degs/h",
+            Unit::parse("degs/h").unwrap_err().to_string(),
+        ),
+        (
+            "unit furlong",
+            Unit::parse("furlong").unwrap_err().to_string(),
+        ),
+        ("unit ppm/C", Unit::parse("ppm/C").unwrap_err().to_string()),
+        ("unit deg/", Unit::parse("deg/").unwrap_err().to_string()),
+        (
+            "unit (deg/h",
+            Unit::parse("(deg/h").unwrap_err().to_string(),
+        ),
+        ("unit deg C", Unit::parse("deg C").unwrap_err().to_string()),
+        ("unit m^1/3", Unit::parse("m^1/3").unwrap_err().to_string()),
+        ("unit 2/s", Unit::parse("2/s").unwrap_err().to_string()),
+        (
+            "unit Hz for angular rate",
+            Unit::parse_for("Hz", Dimension::ANGULAR_RATE)
+                .unwrap_err()
+                .to_string(),
+        ),
+        (
+            "quantity 490 Hz for angular rate",
+            Quantity::parse_for("490 Hz", Dimension::ANGULAR_RATE)
+                .unwrap_err()
+                .to_string(),
+        ),
+        (
+            "quantity 0.1 deg/h for scale factor",
+            Quantity::parse_for("0.1 deg/h", sf)
+                .unwrap_err()
+                .to_string(),
+        ),
+        (
+            "quantity 490 for angular rate",
+            Quantity::parse_for("490", Dimension::ANGULAR_RATE)
+                .unwrap_err()
+                .to_string(),
+        ),
+        (
+            "quantity nan deg/s",
+            Quantity::parse("nan deg/s").unwrap_err().to_string(),
+        ),
+        (
+            "quantity 1e999 deg/s",
+            Quantity::parse("1e999 deg/s").unwrap_err().to_string(),
+        ),
+        (
+            "quantity 0x10 deg/s",
+            Quantity::parse("0x10 deg/s").unwrap_err().to_string(),
+        ),
+        (
+            "quantity empty",
+            Quantity::parse("").unwrap_err().to_string(),
+        ),
+        (
+            "range 85 .. -40 degC",
+            Range::parse("85 .. -40 degC").unwrap_err().to_string(),
+        ),
+        (
+            "range 40 degC",
+            Range::parse("40 degC").unwrap_err().to_string(),
+        ),
+        (
+            "tolerance 0 ± -20 deg/h",
+            Tolerance::parse("0 ± -20 deg/h").unwrap_err().to_string(),
+        ),
+        (
+            "tolerance 23 degC",
+            Tolerance::parse("23 degC").unwrap_err().to_string(),
+        ),
+        (
+            "tolerance 10 ± 500 ppm for scale factor",
+            Tolerance::parse_for("10 ± 500 ppm", sf)
+                .unwrap_err()
+                .to_string(),
+        ),
+        (
+            "tolerance 23 degC ± 1 %",
+            Tolerance::parse("23 degC ± 1 %").unwrap_err().to_string(),
+        ),
+        (
+            "statistic maximun",
+            Statistic::parse("maximun").unwrap_err().to_string(),
+        ),
+        (
+            "statistic whatever",
+            Statistic::parse("whatever").unwrap_err().to_string(),
+        ),
+    ];
+    let text: String = cases
+        .iter()
+        .map(|(input, message)| format!("{input}\n    {message}\n"))
+        .collect();
+    insta::assert_snapshot!(text);
 }

@@ -44,7 +44,9 @@ impl fmt::Display for UnitError {
                 expected,
             } => write!(
                 f,
-                "the unit \"{found}\" measures {found_dimension}, but {expected} is expected"
+                "the unit \"{found}\" {}, but {} is expected",
+                measures(*found_dimension),
+                a_unit_of(*expected)
             ),
         }
     }
@@ -67,6 +69,8 @@ pub enum QuantityError {
         found_dimension: Dimension,
         expected: Dimension,
     },
+    /// A relative tolerance (ppm, %) of an absolute temperature in degC.
+    RelativeTemperatureTolerance { found: String },
     /// A number without a unit where a dimensioned quantity is expected.
     MissingUnit { found: String, expected: Dimension },
     /// A range whose low end is above its high end.
@@ -104,14 +108,22 @@ impl fmt::Display for QuantityError {
                 expected,
             } => write!(
                 f,
-                "\"{found}\" measures {found_dimension}, but {expected} is expected"
+                "\"{found}\" {}, but {} is expected",
+                measures(*found_dimension),
+                a_unit_of(*expected)
             ),
             QuantityError::MissingUnit { found, expected } => {
                 write!(
                     f,
-                    "\"{found}\" has no unit; a unit of {expected} is expected"
+                    "\"{found}\" has no unit; {} is expected",
+                    a_unit_of(*expected)
                 )
             }
+            QuantityError::RelativeTemperatureTolerance { found } => write!(
+                f,
+                "the tolerance {found} is relative, which has no meaning for a temperature on the Celsius \
+                 scale; give it in degC or K"
+            ),
             QuantityError::Reversed { low, high } => write!(
                 f,
                 "the range is reversed: its low end {low} is above its high end {high}"
@@ -134,6 +146,24 @@ impl fmt::Display for QuantityError {
                 suggestion: None,
             } => write!(f, "unknown statistic \"{found}\""),
         }
+    }
+}
+
+/// "measures frequency", or "is a pure number" for the dimensionless.
+fn measures(d: Dimension) -> String {
+    if d == Dimension::DIMENSIONLESS {
+        "is a pure number".to_string()
+    } else {
+        format!("measures {}", d.name())
+    }
+}
+
+/// "a unit of angular rate", or "a pure number (ppm, %)" for the dimensionless.
+fn a_unit_of(d: Dimension) -> String {
+    if d == Dimension::DIMENSIONLESS {
+        "a pure number (ppm, %)".to_string()
+    } else {
+        format!("a unit of {}", d.name())
     }
 }
 

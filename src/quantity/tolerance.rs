@@ -96,8 +96,8 @@ impl Tolerance {
             None if nominal_unit_text.is_empty() => parse_unit(plus_unit)?,
             None => parse_unit(nominal_unit_text)?,
         };
-        let plus = tolerance_unit(plus_unit, &nominal_unit, expected, t)?;
-        let minus = tolerance_unit(minus_unit, &nominal_unit, expected, t)?;
+        let plus = tolerance_unit(plus_unit, &nominal_unit, expected, plus_text.trim())?;
+        let minus = tolerance_unit(minus_unit, &nominal_unit, expected, minus_text.trim())?;
         Self::from_quantities(
             Quantity {
                 number: nominal_number,
@@ -260,9 +260,16 @@ fn check_tolerance_dimension(
     nominal: &Unit,
     found: &str,
 ) -> Result<(), QuantityError> {
-    let relative_ok = !nominal.is_absolute_temperature();
-    if tolerance == nominal.dimension() || (relative_ok && is_relative(tolerance, nominal)) {
+    if tolerance == nominal.dimension() {
         Ok(())
+    } else if is_relative(tolerance, nominal) {
+        if nominal.is_absolute_temperature() {
+            Err(QuantityError::RelativeTemperatureTolerance {
+                found: found.to_string(),
+            })
+        } else {
+            Ok(())
+        }
     } else {
         Err(QuantityError::WrongDimension {
             found: found.to_string(),
@@ -281,17 +288,17 @@ fn parse_unit(text: &str) -> Result<Unit, QuantityError> {
 }
 
 /// The tolerance's unit from its text: of the nominal's dimension where one is expected (so "g"
-/// resolves like the nominal's), else as written.
+/// resolves like the nominal's), else as written. `part` is the half-width's text, for messages.
 fn tolerance_unit(
     text: &str,
     nominal: &Unit,
     expected: Option<Dimension>,
-    whole: &str,
+    part: &str,
 ) -> Result<Unit, QuantityError> {
     if text.is_empty() {
         return Ok(nominal.clone());
     }
-    tolerance_unit_of(text, nominal, expected, whole)
+    tolerance_unit_of(text, nominal, expected, part)
 }
 
 fn tolerance_unit_of(
