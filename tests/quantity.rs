@@ -359,6 +359,23 @@ fn angles() {
 }
 
 #[test]
+fn exponent_factors_are_exact() {
+    // x^n is n-1 multiplications, x^(n/2) adds one correctly rounded sqrt, a negative power is 1/x^|n|:
+    // the same operations written out below, so bit-identical.
+    assert_eq!(si_factor("km^3"), 1e3 * 1e3 * 1e3);
+    assert_eq!(si_factor("km^-2"), 1.0 / (1e3 * 1e3));
+    assert_eq!(si_factor("km⁻²"), 1.0 / (1e3 * 1e3));
+    assert_eq!(si_factor("h^-1/2"), 1.0 / 60.0);
+    assert_eq!(si_factor("h^3/2"), 3600.0 * 60.0);
+    assert_eq!(si_factor("min^1/2"), 60f64.sqrt());
+    assert_eq!(si_factor("sqrt(kHz)"), 1e3f64.sqrt());
+    assert_eq!(si_factor("√kHz"), 1e3f64.sqrt());
+    assert_eq!(si_factor("g^2"), 9.80665 * 9.80665);
+    assert_eq!(si_factor("1/h"), 1.0 / 3600.0);
+    assert_eq!(si_factor("deg*h"), DEG * 3600.0);
+}
+
+#[test]
 fn canonical_spelling_is_stable_and_keeps_the_writers_grouping() {
     let cases = [
         ("(°/h)/√Hz", "(deg/h)/sqrt(Hz)"),
