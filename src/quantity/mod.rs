@@ -4,15 +4,17 @@
 //! unit the standard's blanks use — angular rates, scale factors per V, Hz or LSB, ppm and %, noise
 //! coefficients per √h and √Hz, sensitivities per g, per °C and per (m/s²)²/Hz, temperatures, times,
 //! electrical, mechanical and environmental units — with dimensions whose exponents may be half
-//! (`dimension`). Values keep the writer's number text and unit for output and compute in SI
+//! (`dimension`); `print` and `eval` spell and compute a parsed expression. Values keep the writer's number text and unit for output and compute in SI
 //! (`number`, `value`); ranges, nominal ± tolerance and statistic qualifiers parse from compact text
 //! or from parts (`range`, `tolerance`, `statistic`). Errors say what was found and what was expected,
 //! with a did-you-mean (`error`, `suggest`).
 
 mod dimension;
 mod error;
+mod eval;
 mod expr;
 mod number;
+mod print;
 mod range;
 mod statistic;
 mod suggest;

@@ -6,8 +6,8 @@ use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::UnitError;
-use super::expr;
 use super::table::CELSIUS_OFFSET;
+use super::{eval, expr, print};
 
 /// A unit, as the writer wrote it (canonical spelling) with what is needed to compute in SI.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,7 +36,7 @@ impl Unit {
         if unit.dimension == expected {
             return Ok(unit);
         }
-        if expr::uses_g(&node)
+        if eval::uses_g(&node)
             && let Ok(gram) = Self::from_node(&node, s, true)
             && gram.dimension == expected
         {
@@ -50,12 +50,12 @@ impl Unit {
     }
 
     fn from_node(node: &expr::Node, text: &str, gram: bool) -> Result<Unit, UnitError> {
-        let (factor, dimension) = expr::evaluate(node, text, gram)?;
+        let (factor, dimension) = eval::evaluate(node, text, gram)?;
         Ok(Unit {
-            canonical: expr::canonical(node),
-            unicode: expr::unicode(node),
+            canonical: print::canonical(node),
+            unicode: print::unicode(node),
             factor,
-            offset: if expr::is_celsius_alone(node) {
+            offset: if eval::is_celsius_alone(node) {
                 CELSIUS_OFFSET
             } else {
                 0.0
