@@ -538,6 +538,26 @@ fn conversion_between_units_of_one_dimension() {
 }
 
 #[test]
+fn mapping_form_with_the_writers_number_text() {
+    let q = Quantity::from_number_for(
+        Number::parse("0.30").unwrap(),
+        "°/h",
+        Dimension::ANGULAR_RATE,
+    )
+    .unwrap();
+    assert_eq!(q.to_string(), "0.30 deg/h");
+    assert_eq!(q, Quantity::parse("0.30 deg/h").unwrap());
+    assert!(matches!(
+        Quantity::from_number_for(Number::parse("2").unwrap(), "Hz", Dimension::ANGULAR_RATE),
+        Err(QuantityError::WrongDimension { .. })
+    ));
+    assert!(matches!(
+        Quantity::from_number_for(Number::parse("2").unwrap(), "", Dimension::ANGULAR_RATE),
+        Err(QuantityError::MissingUnit { .. })
+    ));
+}
+
+#[test]
 fn mapping_forms_equal_compact_forms() {
     assert_eq!(
         Quantity::from_parts(490.0, "deg/s").unwrap(),

@@ -47,6 +47,17 @@ impl Quantity {
         })
     }
 
+    /// The mapping form with the number as the writer wrote it (a YAML scalar's text, so "0.30" keeps
+    /// its digits): `Number::parse` the text, then this checks the unit against `expected`.
+    pub fn from_number_for(
+        number: Number,
+        unit: &str,
+        expected: Dimension,
+    ) -> Result<Quantity, QuantityError> {
+        let unit = unit_for(unit, expected, &format!("{} {unit}", number.text))?;
+        Ok(Quantity { number, unit })
+    }
+
     /// Like [`Quantity::from_parts`], and the quantity must be of dimension `expected`.
     pub fn from_parts_for(
         value: f64,
