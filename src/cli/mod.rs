@@ -3,6 +3,8 @@
 //! Exit codes: 0 success, 1 findings (errors in a specification or in data), 2 the command could not run
 //! (unreadable file, bad arguments).
 
+mod catalog;
+
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -16,7 +18,9 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {}
+enum Command {
+    Catalog(catalog::CatalogArgs),
+}
 
 /// Exit code for findings in the input (a specification error, bad data).
 pub const EXIT_FINDINGS: u8 = 1;
@@ -33,5 +37,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Catalog(args) => catalog::run(&args),
+    }
 }

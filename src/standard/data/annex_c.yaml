@@ -1,0 +1,106 @@
+# Annex C (informative), compliance matrix: one row per printed row, in the printed order.
+# `tests` are the 6.6 test methods as printed; empty for an N/A row. The only correction is the plain
+# misprint "6.19" of the 5.8.2 row, written here as 6.6.19 (see notes.yaml).
+rows:
+  - {requirement: "5"}
+  - {requirement: "5.1"}
+  - {requirement: "5.2"}
+  - {requirement: "5.2.1"}
+  - {requirement: "5.3"}
+  - {requirement: "5.3.1", tests: ["6.6.10"]}
+  - {requirement: "5.3.2", tests: ["6.6.9.1"]}
+  - {requirement: "5.3.2.1", tests: ["6.6.9.2"]}
+  - {requirement: "5.3.2.1.1", tests: ["6.6.9.2.2"]}
+  - {requirement: "5.3.2.1.2", tests: ["6.6.9.2.1"]}
+  - {requirement: "5.3.2.1.3", tests: ["6.6.9.2.3"]}
+  - {requirement: "5.3.2.1.4", tests: ["6.6.9.2.4"]}
+  - {requirement: "5.3.2.1.5", tests: ["6.6.9.2.5"]}
+  - {requirement: "5.3.2.1.6"}
+  - {requirement: "5.3.2.2", tests: ["6.6.9.3"]}
+  - {requirement: "5.3.2.2.1", tests: ["6.6.9.3.1"]}
+  - {requirement: "5.3.2.2.2", tests: ["6.6.9.3.2"]}
+  - {requirement: "5.3.2.2.3", tests: ["6.6.9.3.3"]}
+  - {requirement: "5.3.3", tests: ["6.6.11"]}
+  - {requirement: "5.3.3.1", tests: ["6.6.11"]}
+  - {requirement: "5.3.3.1.1", tests: ["6.6.11.1"]}
+  - {requirement: "5.3.3.1.2", tests: ["6.6.11.1.2"]}
+  - {requirement: "5.3.3.2", tests: ["6.6.11.3"]}
+  - {requirement: "5.3.4", tests: ["6.6.12"]}
+  - {requirement: "5.3.4.1", tests: ["6.6.12.1"]}
+  - {requirement: "5.3.4.2", tests: ["6.6.12.2"]}
+  - {requirement: "5.3.4.3", tests: ["6.6.12.3"]}
+  - {requirement: "5.3.5", tests: ["6.6.8.2"]}
+  - {requirement: "5.3.6"}
+  - {requirement: "5.3.6.1", tests: ["6.6.5"]}
+  - {requirement: "5.3.6.2", tests: ["6.6.6"]}
+  - {requirement: "5.3.7", tests: ["6.6.13"]}
+  - {requirement: "5.3.7.1", tests: ["6.6.13.1"]}
+  - {requirement: "5.3.7.2", tests: ["6.6.13.2"]}
+  - {requirement: "5.3.7.3", tests: ["6.6.13.3"]}
+  - {requirement: "5.3.8", tests: ["6.6.14"]}
+  - {requirement: "5.3.9", tests: ["6.6.7"]}
+  - {requirement: "5.3.9.1", tests: ["6.6.7"]}
+  - {requirement: "5.3.9.2", tests: ["6.6.7"]}
+  - {requirement: "5.3.10", tests: ["6.6.16"]}
+  - {requirement: "5.3.11", tests: ["6.6.15"]}
+  - {requirement: "5.3.12"}
+  - {requirement: "5.3.12.1"}
+  - {requirement: "5.3.12.2"}
+  - {requirement: "5.3.12.3"}
+  - {requirement: "5.3.12.4"}
+  - {requirement: "5.4", tests: ["6.6.1"]}
+  - {requirement: "5.4.1", tests: ["6.6.1"]}
+  - {requirement: "5.4.2", tests: ["6.6.1"]}
+  - {requirement: "5.4.3", tests: ["6.6.1"]}
+  - {requirement: "5.4.4", tests: ["6.6.1"]}
+  - {requirement: "5.4.5", tests: ["6.6.3"]}
+  - {requirement: "5.4.6", tests: ["6.6.1"]}
+  - {requirement: "5.4.7", tests: ["6.6.16.2"]}
+  - {requirement: "5.5", tests: ["6.6.2"]}
+  - {requirement: "5.5.1"}
+  - {requirement: "5.5.2", tests: ["6.6.2.2"]}
+  - {requirement: "5.5.3", tests: ["6.6.4"]}
+  - {requirement: "5.5.4", tests: ["6.6.2"]}
+  - {requirement: "5.5.5", tests: ["6.6.2"]}
+  - {requirement: "5.5.6", tests: ["6.6.2"]}
+  - {requirement: "5.5.7", tests: ["6.6.8.1"]}
+  - {requirement: "5.5.8", tests: ["6.6.2.1"]}
+  - {requirement: "5.5.9", tests: ["6.6.2.3"]}
+  - {requirement: "5.5.10", tests: ["6.6.16.1", "6.6.17.15"]}
+  - {requirement: "5.5.11", tests: ["6.6.17.15"]}
+  - {requirement: "5.6", tests: ["6.6.17"]}
+  - {requirement: "5.6.1", tests: ["6.6.17"]}
+  - {requirement: "5.6.2", tests: ["6.6.17"]}
+  - {requirement: "5.6.3", tests: ["6.6.17"]}
+  - {requirement: "5.6.3.1", tests: ["6.6.17"]}
+  - {requirement: "5.6.3.2", tests: ["6.6.17"]}
+  - {requirement: "5.6.3.3", tests: ["6.6.17"]}
+  - {requirement: "5.6.4"}
+  - {requirement: "5.6.4.1", tests: ["6.6.17.4"]}
+  - {requirement: "5.6.4.1.1", tests: ["6.6.17.4.1"]}
+  - {requirement: "5.6.4.1.2", tests: ["6.6.17.4.2"]}
+  - {requirement: "5.6.4.2", tests: ["6.6.17.2"]}
+  - {requirement: "5.6.4.3", tests: ["6.6.17.5"]}
+  - {requirement: "5.6.4.3.1", tests: ["6.6.17.5.1"]}
+  - {requirement: "5.6.4.3.2", tests: ["6.6.17.5.2"]}
+  - {requirement: "5.6.4.4", tests: ["6.6.9.3.1"]}
+  - {requirement: "5.6.4.5", tests: ["6.6.17.3"]}
+  - {requirement: "5.6.4.6", tests: ["6.6.17.10"]}
+  - {requirement: "5.6.4.7", tests: ["6.6.17.13"]}
+  - {requirement: "5.6.4.8", tests: ["6.6.17.9"]}
+  - {requirement: "5.6.4.9", tests: ["6.6.17.7"]}
+  - {requirement: "5.6.4.10", tests: ["6.6.17.11"]}
+  - {requirement: "5.6.4.11", tests: ["6.6.17.6"]}
+  - {requirement: "5.6.4.12", tests: ["6.6.17.8"]}
+  - {requirement: "5.6.4.13", tests: ["6.6.17.12"]}
+  - {requirement: "5.6.4.14", tests: ["6.6.17.14"]}
+  - {requirement: "5.6.4.15", tests: ["6.6.17.15"]}
+  - {requirement: "5.6.4.16", tests: ["6.6.17.16"]}
+  - {requirement: "5.6.4.17", tests: ["6.6.17.17"]}
+  - {requirement: "5.6.4.18", tests: ["6.6.17.18"]}
+  - {requirement: "5.7", tests: ["6.6.18"]}
+  - {requirement: "5.7.1", tests: ["6.6.18.1"]}
+  - {requirement: "5.7.2", tests: ["6.6.18.2"]}
+  - {requirement: "5.8"}
+  - {requirement: "5.8.1"}
+  - {requirement: "5.8.2", tests: ["6.6.19"]}

@@ -1,0 +1,16 @@
+# The project part: parameters cvgspec's checks, templates and simulations need that IEEE Std 1431-2004
+# gives no blank for. Ids are "X.<clause the parameter belongs to>.<name>"; nothing here is the
+# standard's. Each is a single blank, at an absolute path.
+clauses:
+  - {id: X.5.1.mode, title: "Operating mode", role: project, summary: "Open-loop, force-rebalance or whole-angle operation (1.3 defines the modes; no clause asks for it).", blanks: [{path: gyro.mode, name: "operating mode", kind: choice, choices: [open-loop, force-rebalance, whole-angle]}]}
+  - {id: X.5.1.output, title: "Output type", role: project, summary: "The output type that selects the 8.3 model equation form.", blanks: [{path: gyro.output, name: "output type", kind: choice, choices: [analog, digital, frequency, ratiometric, incremental-angle]}]}
+  - {id: X.5.1.quality_factor, title: "Resonator quality factor", role: project, summary: "Quality factor of the sense-mode resonance (for run-down and bandwidth checks).", blanks: [{path: project.quality_factor, name: "quality factor", kind: value}]}
+  - {id: X.5.3.11.bandwidth, title: "Bandwidth", role: project, summary: "Numeric bandwidth beside the 5.3.11 limit figure (-3 dB or -90 deg frequency).", blanks: [{path: project.bandwidth, name: "bandwidth", kind: value, units: [Hz]}]}
+  - {id: X.5.3.11.bandwidth_definition, title: "Bandwidth definition", role: project, summary: "Which of the two common definitions of 5.3.11 the bandwidth uses.", blanks: [{path: project.bandwidth_definition, name: "bandwidth definition", kind: choice, choices: [minus-3-db-gain, minus-90-deg-phase]}]}
+  - {id: X.5.5.6.word_length, title: "Output word length", role: project, summary: "Bits of a digital output word.", blanks: [{path: project.word_length, name: "word length", kind: value}]}
+  - {id: X.5.5.6.output_swing, title: "Analog output swing", role: project, summary: "Full-scale range of an analog output.", blanks: [{path: project.output_swing, name: "output swing", kind: range, units: [V]}]}
+  - {id: X.5.5.6.data_rate, title: "Output data rate", role: project, summary: "Rate at which output samples or words are delivered.", blanks: [{path: project.data_rate, name: "data rate", kind: value, units: [Hz]}]}
+  - {id: X.11.latitude, title: "Test-site latitude", role: project, summary: "Latitude of the test site (earth-rate component along the input axis).", blanks: [{path: project.latitude, name: "latitude", kind: value, units: [deg]}]}
+  - {id: X.11.table_rate_accuracy, title: "Rate-table rate accuracy", role: project, summary: "Relative accuracy of the rate table's rate (for scale factor testability).", blanks: [{path: project.table_rate_accuracy, name: "rate accuracy", kind: value, units: [ppm, "%"]}]}
+  - {id: X.11.fixture_alignment, title: "Mounting and fixture alignment accuracy", role: project, summary: "Alignment accuracy of the mounting fixture to the table axis (for misalignment testability).", blanks: [{path: project.fixture_alignment, name: "fixture alignment accuracy", kind: value, units: [arcsec, urad, mrad]}]}
+  - {id: X.6.4.2.confidence, title: "Reliability confidence level", role: project, summary: "Confidence level at which the demonstration test of 6.4.2 shows the MTBF.", blanks: [{path: project.reliability_confidence, name: "confidence level", kind: value, units: ["%"]}]}

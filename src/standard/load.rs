@@ -1,0 +1,564 @@
+//! Builds the [`Catalog`] from the embedded YAML data: derives every YAML path from the short keys of
+//! the data, expands the blanks of Part II procedures under the test methods they serve, derives the
+//! procedures of the Annex C rows, and rejects data that does not hold together.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+
+use serde::Deserialize;
+
+use super::{
+    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, TestClass,
+    parent_id,
+};
+
+/// Keys the specification loader handles on every clause node; no blank may use them.
+pub const RESERVED_KEYS: [&str; 5] = ["applicable", "reason", "classes", "verifies", "remarks"];
+
+/// The data files, in the order their clauses appear in the catalog.
+const CLAUSE_FILES: [(&str, &str); 3] = [
+    ("part1.yaml", include_str!("data/part1.yaml")),
+    ("part2.yaml", include_str!("data/part2.yaml")),
+    ("project.yaml", include_str!("data/project.yaml")),
+];
+const ANNEX_C: (&str, &str) = ("annex_c.yaml", include_str!("data/annex_c.yaml"));
+const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
+const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
+
+/// A defect of the catalog data.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum DataError {
+    /// A data file is not valid YAML for its type.
+    Parse { file: String, message: String },
+    /// Two clauses have the same id.
+    DuplicateId { id: String },
+    /// A clause's enclosing clause is not in the catalog (or comes after it).
+    MissingParent { id: String },
+    /// A clause gives a relative key but no enclosing clause has a node.
+    NoParentPath { id: String },
+    /// A clause gives both a key and a path, or a blank both or neither.
+    PathSpec { id: String, reason: String },
+    /// A path is not dot-separated snake_case segments (or list indices).
+    MalformedPath { id: String, path: String },
+    /// A blank uses a key the specification loader reserves.
+    ReservedKey { id: String, path: String },
+    /// Two clauses or two blanks share a path.
+    DuplicatePath { path: String },
+    /// A blank path does not lie below the node it belongs to.
+    OutsideNode {
+        id: String,
+        path: String,
+        node: String,
+    },
+    /// A reference to a clause that does not exist or is of the wrong kind.
+    BadReference {
+        id: String,
+        reference: String,
+        reason: String,
+    },
+    /// A Part II clause has blanks but serves no test method and gives no absolute paths.
+    NoTestNode { id: String },
+}
+
+impl fmt::Display for DataError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DataError::Parse { file, message } => write!(f, "catalog data {file}: {message}"),
+            DataError::DuplicateId { id } => write!(f, "clause {id} appears twice"),
+            DataError::MissingParent { id } => {
+                write!(
+                    f,
+                    "clause {id} comes before (or without) its enclosing clause"
+                )
+            }
+            DataError::NoParentPath { id } => {
+                write!(
+                    f,
+                    "clause {id} has a key but no enclosing clause has a node"
+                )
+            }
+            DataError::PathSpec { id, reason } => write!(f, "clause {id}: {reason}"),
+            DataError::MalformedPath { id, path } => {
+                write!(
+                    f,
+                    "clause {id}: path \"{path}\" is not dot-separated snake_case keys"
+                )
+            }
+            DataError::ReservedKey { id, path } => {
+                write!(f, "clause {id}: blank path \"{path}\" uses a reserved key")
+            }
+            DataError::DuplicatePath { path } => write!(f, "path \"{path}\" is used twice"),
+            DataError::OutsideNode { id, path, node } => {
+                write!(
+                    f,
+                    "clause {id}: blank \"{path}\" does not lie below node \"{node}\""
+                )
+            }
+            DataError::BadReference {
+                id,
+                reference,
+                reason,
+            } => write!(f, "clause {id}: reference {reference}: {reason}"),
+            DataError::NoTestNode { id } => write!(
+                f,
+                "clause {id} has blanks but carries out no test method to hold them"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DataError {}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ClauseFile {
+    clauses: Vec<RawClause>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawClause {
+    id: String,
+    title: String,
+    role: ClauseRole,
+    /// Node key relative to the nearest enclosing clause that has a node.
+    #[serde(default)]
+    key: Option<String>,
+    /// Absolute node path (top-level sections).
+    #[serde(default)]
+    path: Option<String>,
+    #[serde(default)]
+    summary: Option<String>,
+    #[serde(default)]
+    procedure: Option<String>,
+    /// Part II: the test methods whose nodes hold this clause's blanks ("6.6.17.*" = every
+    /// subclause of 6.6.17). Default: the test methods of the nearest enclosing procedure.
+    #[serde(default)]
+    under: Vec<String>,
+    #[serde(default)]
+    blanks: Vec<RawBlank>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBlank {
+    name: String,
+    kind: BlankKind,
+    /// Relative to the clause's node (or, in Part II, to each test node that holds the clause).
+    #[serde(default)]
+    key: Option<String>,
+    /// Absolute, for clauses without a node of their own.
+    #[serde(default)]
+    path: Option<String>,
+    #[serde(default)]
+    units: Vec<String>,
+    #[serde(default)]
+    tolerance_units: Vec<String>,
+    #[serde(default)]
+    open_unit: bool,
+    #[serde(default)]
+    open_tolerance_unit: bool,
+    #[serde(default)]
+    choices: Vec<String>,
+    #[serde(default)]
+    open_choice: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AnnexFile {
+    rows: Vec<RawRow>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRow {
+    requirement: String,
+    #[serde(default)]
+    tests: Vec<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ListsFile {
+    standard: String,
+    acceptance_tests: Vec<String>,
+    test_classes: Vec<TestClass>,
+    model_forms: Vec<ModelForm>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NotesFile {
+    notes: Vec<Note>,
+}
+
+fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, DataError> {
+    serde_saphyr::from_str(text).map_err(|e| DataError::Parse {
+        file: file.to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// Parses and checks the embedded data.
+pub fn embedded() -> Result<Catalog, DataError> {
+    let mut raw = Vec::new();
+    for file in CLAUSE_FILES {
+        raw.extend(parse::<ClauseFile>(file)?.clauses);
+    }
+    let annex: AnnexFile = parse(ANNEX_C)?;
+    let lists: ListsFile = parse(LISTS)?;
+    let notes: NotesFile = parse(NOTES)?;
+    build(raw, annex.rows, lists, notes.notes)
+}
+
+fn part_of(id: &str) -> Part {
+    match id.split('.').next().and_then(|s| s.parse::<u32>().ok()) {
+        Some(n) if n >= 9 => Part::II,
+        Some(_) => Part::I,
+        None => Part::Project,
+    }
+}
+
+fn well_formed(path: &str) -> bool {
+    !path.is_empty()
+        && path.split('.').all(|seg| {
+            let mut chars = seg.chars();
+            match chars.next() {
+                Some(c) if c.is_ascii_lowercase() => {
+                    chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+                }
+                Some(c) if c.is_ascii_digit() => chars.all(|c| c.is_ascii_digit()),
+                _ => false,
+            }
+        })
+}
+
+fn default_summary(role: ClauseRole, title: &str, parent_title: Option<&str>) -> Option<String> {
+    let subject = parent_title.unwrap_or(title).to_lowercase();
+    let title = title.to_lowercase();
+    Some(match role {
+        ClauseRole::Heading => format!("Groups the subclauses on {title}."),
+        ClauseRole::TestMethod => {
+            format!("Includes the {title} test and names the test classes it runs in.")
+        }
+        ClauseRole::Procedure => format!("Procedure for {title}; its subclauses give the details."),
+        ClauseRole::ProcedurePurpose => format!("Why the {subject} test is run."),
+        ClauseRole::ProcedureEquipment => format!(
+            "The equipment the {subject} test needs besides the standard operating equipment."
+        ),
+        ClauseRole::Setup => format!("How the {subject} test is set up and run."),
+        ClauseRole::Results => {
+            format!("How the {subject} results are reduced and which requirement they must meet.")
+        }
+        _ => return None,
+    })
+}
+
+fn build(
+    raw: Vec<RawClause>,
+    rows: Vec<RawRow>,
+    lists: ListsFile,
+    notes: Vec<Note>,
+) -> Result<Catalog, DataError> {
+    // Pass 1: ids, parents, node paths.
+    let mut index: BTreeMap<String, usize> = BTreeMap::new();
+    let mut node: Vec<Option<String>> = Vec::with_capacity(raw.len());
+    for (i, c) in raw.iter().enumerate() {
+        if index.insert(c.id.clone(), i).is_some() {
+            return Err(DataError::DuplicateId { id: c.id.clone() });
+        }
+        if let Some(p) = parent_id(&c.id)
+            && !index.contains_key(p)
+        {
+            return Err(DataError::MissingParent { id: c.id.clone() });
+        }
+        let path = match (&c.key, &c.path) {
+            (Some(_), Some(_)) => {
+                return Err(DataError::PathSpec {
+                    id: c.id.clone(),
+                    reason: "give a key or a path, not both".into(),
+                });
+            }
+            (None, Some(p)) => Some(p.clone()),
+            (Some(k), None) => {
+                let mut anc = parent_id(&c.id);
+                let base = loop {
+                    match anc {
+                        Some(a) => {
+                            if let Some(p) = &node[index[a]] {
+                                break p.clone();
+                            }
+                            anc = parent_id(a);
+                        }
+                        None => return Err(DataError::NoParentPath { id: c.id.clone() }),
+                    }
+                };
+                Some(format!("{base}.{k}"))
+            }
+            (None, None) => None,
+        };
+        if let Some(p) = &path
+            && !well_formed(p)
+        {
+            return Err(DataError::MalformedPath {
+                id: c.id.clone(),
+                path: p.clone(),
+            });
+        }
+        node.push(path);
+    }
+
+    // Procedures of the 6.6 test methods.
+    for c in &raw {
+        if let Some(p) = &c.procedure {
+            let ok = index
+                .get(p.as_str())
+                .is_some_and(|&j| raw[j].id.starts_with("12.") && part_of(p) == Part::II);
+            if !ok || c.role != ClauseRole::TestMethod {
+                return Err(DataError::BadReference {
+                    id: c.id.clone(),
+                    reference: p.clone(),
+                    reason: "a 6.6 test method's procedure must be a clause-12 clause".into(),
+                });
+            }
+        }
+    }
+    let tests_of = |proc_id: &str| -> Vec<usize> {
+        raw.iter()
+            .enumerate()
+            .filter(|(_, c)| c.procedure.as_deref() == Some(proc_id))
+            .map(|(i, _)| i)
+            .collect()
+    };
+
+    // Pass 2: blanks.
+    let mut clauses = Vec::with_capacity(raw.len());
+    let mut seen_paths: BTreeSet<String> = node.iter().flatten().cloned().collect();
+    if seen_paths.len() != node.iter().flatten().count() {
+        let mut s = BTreeSet::new();
+        for p in node.iter().flatten() {
+            if !s.insert(p) {
+                return Err(DataError::DuplicatePath { path: p.clone() });
+            }
+        }
+    }
+    for (i, c) in raw.iter().enumerate() {
+        let part = part_of(&c.id);
+        // The nodes that hold this clause's relative blank keys.
+        let holders: Vec<String> = if let Some(p) = &node[i] {
+            vec![p.clone()]
+        } else if part == Part::II && c.blanks.iter().any(|b| b.key.is_some()) {
+            test_nodes(c, &raw, &index, &node, &tests_of)?
+        } else {
+            Vec::new()
+        };
+        let mut blanks = Vec::new();
+        for b in &c.blanks {
+            let paths: Vec<String> = match (&b.key, &b.path) {
+                (Some(k), None) if !holders.is_empty() => {
+                    holders.iter().map(|h| format!("{h}.{k}")).collect()
+                }
+                (None, Some(p)) => vec![p.clone()],
+                _ => {
+                    return Err(DataError::PathSpec {
+                        id: c.id.clone(),
+                        reason: format!(
+                            "blank \"{}\" needs a key (on a clause with a node) or an absolute path",
+                            b.name
+                        ),
+                    });
+                }
+            };
+            for path in paths {
+                if !well_formed(&path) {
+                    return Err(DataError::MalformedPath {
+                        id: c.id.clone(),
+                        path,
+                    });
+                }
+                if path.split('.').any(|s| RESERVED_KEYS.contains(&s)) {
+                    return Err(DataError::ReservedKey {
+                        id: c.id.clone(),
+                        path,
+                    });
+                }
+                if let Some(n) = &node[i]
+                    && !path.starts_with(&format!("{n}."))
+                {
+                    return Err(DataError::OutsideNode {
+                        id: c.id.clone(),
+                        path,
+                        node: n.clone(),
+                    });
+                }
+                if !seen_paths.insert(path.clone()) {
+                    return Err(DataError::DuplicatePath { path });
+                }
+                blanks.push(Blank {
+                    name: b.name.clone(),
+                    kind: b.kind,
+                    units: b.units.clone(),
+                    tolerance_units: b.tolerance_units.clone(),
+                    open_unit: b.open_unit,
+                    open_tolerance_unit: b.open_tolerance_unit,
+                    choices: b.choices.clone(),
+                    open_choice: b.open_choice,
+                    path,
+                });
+            }
+        }
+        let parent_title = parent_id(&c.id).map(|p| raw[index[p]].title.as_str());
+        let summary = match &c.summary {
+            Some(s) => s.clone(),
+            None => default_summary(c.role, &c.title, parent_title).ok_or_else(|| {
+                DataError::PathSpec {
+                    id: c.id.clone(),
+                    reason: "this role needs an explicit summary".into(),
+                }
+            })?,
+        };
+        clauses.push(Clause {
+            id: c.id.clone(),
+            title: c.title.clone(),
+            part,
+            role: c.role,
+            path: node[i].clone(),
+            blanks,
+            procedure: c.procedure.clone(),
+            summary,
+        });
+    }
+
+    // Annex C: tests must be 6.6 methods; procedures are derived from them.
+    let mut compliance = Vec::with_capacity(rows.len());
+    for r in rows {
+        if !index.contains_key(r.requirement.as_str()) || !r.requirement.starts_with("5") {
+            return Err(DataError::BadReference {
+                id: "Annex C".into(),
+                reference: r.requirement.clone(),
+                reason: "not a clause-5 requirement".into(),
+            });
+        }
+        let mut procedures = Vec::with_capacity(r.tests.len());
+        for t in &r.tests {
+            let proc_id = index
+                .get(t.as_str())
+                .and_then(|&j| raw[j].procedure.clone())
+                .ok_or_else(|| DataError::BadReference {
+                    id: r.requirement.clone(),
+                    reference: t.clone(),
+                    reason: "an Annex C test must be a 6.6 test method with a procedure".into(),
+                })?;
+            procedures.push(proc_id);
+        }
+        compliance.push(ComplianceRow {
+            requirement: r.requirement,
+            tests: r.tests,
+            procedures,
+        });
+    }
+    for t in &lists.acceptance_tests {
+        if index
+            .get(t.as_str())
+            .is_none_or(|&j| raw[j].role != ClauseRole::TestMethod)
+        {
+            return Err(DataError::BadReference {
+                id: "6.2.1".into(),
+                reference: t.clone(),
+                reason: "an acceptance test must be a 6.6 test method".into(),
+            });
+        }
+    }
+    for n in &notes {
+        for c in &n.clauses {
+            if !index.contains_key(c.as_str()) {
+                return Err(DataError::BadReference {
+                    id: "notes".into(),
+                    reference: c.clone(),
+                    reason: "a note names a clause that is not in the catalog".into(),
+                });
+            }
+        }
+    }
+
+    Ok(Catalog {
+        standard: lists.standard,
+        clauses,
+        compliance,
+        acceptance_tests: lists.acceptance_tests,
+        test_classes: lists.test_classes,
+        model_forms: lists.model_forms,
+        notes,
+    })
+}
+
+/// The test-method nodes that hold a Part II clause's blanks: the explicit `under` list, or the test
+/// methods carried out by the nearest enclosing procedure (the outermost of them when a test and its
+/// subtests share that procedure).
+fn test_nodes(
+    c: &RawClause,
+    raw: &[RawClause],
+    index: &BTreeMap<String, usize>,
+    node: &[Option<String>],
+    tests_of: &dyn Fn(&str) -> Vec<usize>,
+) -> Result<Vec<String>, DataError> {
+    let mut tests: Vec<usize> = Vec::new();
+    if !c.under.is_empty() {
+        for u in &c.under {
+            if let Some(prefix) = u.strip_suffix(".*") {
+                let below = format!("{prefix}.");
+                tests.extend(
+                    raw.iter()
+                        .enumerate()
+                        .filter(|(_, t)| {
+                            t.id.starts_with(&below) && t.role == ClauseRole::TestMethod
+                        })
+                        .map(|(i, _)| i),
+                );
+            } else {
+                match index.get(u.as_str()) {
+                    Some(&j) if raw[j].role == ClauseRole::TestMethod => tests.push(j),
+                    _ => {
+                        return Err(DataError::BadReference {
+                            id: c.id.clone(),
+                            reference: u.clone(),
+                            reason: "`under` must name 6.6 test methods".into(),
+                        });
+                    }
+                }
+            }
+        }
+    } else {
+        let mut anc = Some(c.id.as_str());
+        while let Some(a) = anc {
+            let found = tests_of(a);
+            if !found.is_empty() {
+                tests = found
+                    .iter()
+                    .copied()
+                    .filter(|&t| {
+                        parent_id(&raw[t].id)
+                            .and_then(|p| index.get(p))
+                            .is_none_or(|&pj| raw[pj].procedure.as_deref() != Some(a))
+                    })
+                    .collect();
+                break;
+            }
+            anc = parent_id(a);
+        }
+    }
+    if tests.is_empty() {
+        return Err(DataError::NoTestNode { id: c.id.clone() });
+    }
+    tests
+        .into_iter()
+        .map(|t| {
+            node[t].clone().ok_or_else(|| DataError::BadReference {
+                id: c.id.clone(),
+                reference: raw[t].id.clone(),
+                reason: "the test method has no node".into(),
+            })
+        })
+        .collect()
+}

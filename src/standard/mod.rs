@@ -1,0 +1,296 @@
+//! IEEE Std 1431-2004 as data: every clause of Part I (3 to 8) and Part II (9 to 12), the blanks a
+//! specification writer fills, the Annex C compliance matrix, the acceptance list of 6.2.1, the test
+//! classes of 6.1, the model-equation forms of 8.3 and the documented resolutions of the standard's own
+//! inconsistencies.
+//!
+//! The facts live in the YAML files of `src/standard/data/`, embedded at build time and parsed once by
+//! [`catalog`]. A clause number, a title or an Annex C row is written there exactly once; everything else
+//! (YAML paths, the procedures of Annex C rows, the blanks of shared Part II outlines) is derived by
+//! [`load`](self::load) and checked by the tests of this module and of `tests/catalog.rs`.
+
+mod load;
+
+use std::sync::OnceLock;
+
+use serde::{Deserialize, Serialize};
+
+pub use load::DataError;
+
+/// The part of the catalog a clause belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Part {
+    /// Part I, the specification format (clauses 3 to 8).
+    #[serde(rename = "I")]
+    I,
+    /// Part II, the test procedure (clauses 9 to 12).
+    #[serde(rename = "II")]
+    II,
+    /// Parameters this project needs that the standard gives no blank for (ids "X.…").
+    #[serde(rename = "project")]
+    Project,
+}
+
+/// What a clause is, for checks and templates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ClauseRole {
+    /// A clause that only groups its subclauses.
+    Heading,
+    /// Clause 3: what the gyro is for.
+    Purpose,
+    /// Clause 4: a class of applicable documents.
+    Document,
+    /// A clause-5 requirement the writer states.
+    Requirement,
+    /// 5.3.12: a reference constant, listed for information and not verified by test.
+    ReferenceConstant,
+    /// 5.6.4.x: an environment that 5.6.1 to 5.6.3 select from.
+    Environment,
+    /// Clause 6 (except the 6.6 methods): a quality-assurance provision.
+    QualityAssurance,
+    /// A 6.6 test method.
+    TestMethod,
+    /// Clause 7: preparation for delivery.
+    Delivery,
+    /// Clause 8: notes, ordering data and the model equation.
+    Note,
+    /// Clauses 9 and 10: overview and description of the test procedure.
+    Overview,
+    /// 11.1: a standard test condition.
+    Condition,
+    /// 11.2: standard operating and test equipment.
+    Equipment,
+    /// A clause-12 procedure or a group of its subclauses.
+    Procedure,
+    /// A clause-12 "purpose" subclause.
+    ProcedurePurpose,
+    /// A clause-12 "test equipment" subclause.
+    ProcedureEquipment,
+    /// A clause-12 "setup and procedure" subclause.
+    Setup,
+    /// A clause-12 "results" subclause.
+    Results,
+    /// A parameter of the project part (Part::Project).
+    Project,
+}
+
+/// What kind of value fills a blank.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BlankKind {
+    /// One quantity.
+    Value,
+    /// A low .. high pair of quantities.
+    Range,
+    /// Nominal ± tolerance (the tolerance possibly in its own unit, ppm or %).
+    Tolerance,
+    /// A statistic qualifier ("maximum", "1-sigma", "peak-to-peak" …).
+    Statistic,
+    /// A choice of unit (the blank names the unit that other values use).
+    UnitChoice,
+    /// A choice among named alternatives (signs, axes, orientations, models).
+    Choice,
+    /// Free text (a standard, a sequence of operations, a list).
+    Text,
+    /// A drawing number or figure number.
+    DrawingReference,
+    /// The clause whose requirement a test result shall meet; the tool can fill it from the trace.
+    ClauseReference,
+}
+
+/// One blank of a clause: what is written there and where in the writer's YAML document.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Blank {
+    /// Short name of the blank ("positive limit").
+    pub name: String,
+    /// What fills it.
+    pub kind: BlankKind,
+    /// Canonical ASCII spellings of the bracketed unit alternatives (of the nominal, for a tolerance).
+    pub units: Vec<String>,
+    /// Tolerance kind only: the alternatives of the tolerance's unit.
+    pub tolerance_units: Vec<String>,
+    /// The standard offers an open "____" unit alternative: any unit of the right dimension.
+    pub open_unit: bool,
+    /// Tolerance kind only: the standard offers an open "____" alternative for the tolerance's unit.
+    pub open_tolerance_unit: bool,
+    /// Statistic, choice and unit-choice alternatives, canonical kebab-case.
+    pub choices: Vec<String>,
+    /// The standard offers an open "____" alternative among the choices.
+    pub open_choice: bool,
+    /// Full dot-separated YAML path of the value (`0` segments stand for each item of a list).
+    pub path: String,
+}
+
+/// One clause of the standard (or of the project part).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Clause {
+    /// "5.3.1", "5.3.3.1.2.a", "12.9.4.2.2", "X.5.3.11.bandwidth".
+    pub id: String,
+    /// The standard's title; for lettered items their short subject.
+    pub title: String,
+    /// Part I, Part II or the project part.
+    pub part: Part,
+    /// What the clause is.
+    pub role: ClauseRole,
+    /// The YAML node that holds this clause, None where the clause has no node of its own.
+    pub path: Option<String>,
+    /// The blanks the writer fills.
+    pub blanks: Vec<Blank>,
+    /// 6.6 test methods only: the clause-12 procedure that carries the method out.
+    pub procedure: Option<String>,
+    /// One line, in this project's words, on what the writer states here.
+    pub summary: String,
+}
+
+/// One row of Annex C.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ComplianceRow {
+    /// The clause-5 requirement ("5.5.10").
+    pub requirement: String,
+    /// Its 6.6 test methods as printed (plain misprints corrected); empty for an N/A row.
+    pub tests: Vec<String>,
+    /// Derived: the clause-12 procedure of each test, in the same order.
+    pub procedures: Vec<String>,
+}
+
+/// An inconsistency of the standard and how this project resolves it.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Note {
+    /// The clauses involved.
+    pub clauses: Vec<String>,
+    /// What the standard says that does not fit together.
+    pub issue: String,
+    /// What cvgspec does about it.
+    pub resolution: String,
+}
+
+/// 6.1: a class of tests (acceptance, sample, qualification, reliability).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TestClass {
+    /// Kebab-case id used in specifications ("acceptance").
+    pub id: String,
+    /// The standard's title.
+    pub title: String,
+    /// The clause that describes the class.
+    pub clause: String,
+}
+
+/// 8.3: one form of the model equation, chosen by the output type.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ModelForm {
+    /// The output type ("analog", "digital", "frequency", "ratiometric", "whole-angle").
+    pub output: String,
+    /// The symbol of the gyro output in the equation ("Vo", "Vd", "F", "Vo", "dtheta_pickoff/dt").
+    pub symbol: String,
+    /// The unit of the gyro output (canonical ASCII).
+    pub output_unit: String,
+    /// The unit 8.3 gives for the nominal scale factor S0 (canonical ASCII).
+    pub s0_unit: String,
+    /// Extra terms of this form beyond the common [I + D][1 + 1e-6 εK]^-1 ("Kr", "Vref", "Vp").
+    pub extra_terms: Vec<String>,
+}
+
+/// IEEE Std 1431-2004 as data.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Catalog {
+    /// "IEEE 1431-2004".
+    pub standard: String,
+    /// Document order: Part I (3 to 8), Part II (9 to 12), then the project part.
+    pub clauses: Vec<Clause>,
+    /// Annex C, one entry per printed row, in the printed order.
+    pub compliance: Vec<ComplianceRow>,
+    /// 6.2.1: the test methods usually run at acceptance.
+    pub acceptance_tests: Vec<String>,
+    /// 6.1 (and 6.2.2): the classes of tests.
+    pub test_classes: Vec<TestClass>,
+    /// 8.3: the forms of the model equation.
+    pub model_forms: Vec<ModelForm>,
+    /// The standard's own inconsistencies and their resolutions.
+    pub notes: Vec<Note>,
+}
+
+/// The catalog, parsed once from the embedded data.
+pub fn catalog() -> &'static Catalog {
+    static CATALOG: OnceLock<Catalog> = OnceLock::new();
+    // The embedded data is part of the program; `tests::embedded_data_loads` proves it parses, so a
+    // failure here is a build defect, not a user error.
+    CATALOG.get_or_init(|| load::embedded().expect("embedded IEEE 1431 catalog data is valid"))
+}
+
+impl Catalog {
+    /// The clause with this id.
+    pub fn clause(&self, id: &str) -> Option<&Clause> {
+        self.clauses.iter().find(|c| c.id == id)
+    }
+
+    /// The clause whose node is at `path`.
+    pub fn by_path(&self, path: &str) -> Option<&Clause> {
+        self.clauses
+            .iter()
+            .find(|c| c.path.as_deref() == Some(path))
+    }
+
+    /// The blank at `path` and its clause.
+    pub fn blank_by_path(&self, path: &str) -> Option<(&Clause, &Blank)> {
+        self.clauses
+            .iter()
+            .find_map(|c| c.blanks.iter().find(|b| b.path == path).map(|b| (c, b)))
+    }
+
+    /// The direct subclauses of `id`, in document order.
+    pub fn children<'a>(&'a self, id: &'a str) -> impl Iterator<Item = &'a Clause> + 'a {
+        self.clauses
+            .iter()
+            .filter(move |c| parent_id(&c.id) == Some(id))
+    }
+
+    /// The Annex C row of a clause-5 requirement.
+    pub fn compliance_for(&self, requirement: &str) -> Option<&ComplianceRow> {
+        self.compliance
+            .iter()
+            .find(|r| r.requirement == requirement)
+    }
+
+    /// The clause-12 procedure that carries out a 6.6 test method.
+    pub fn procedure_of(&self, test_method: &str) -> Option<&Clause> {
+        self.clause(test_method)?
+            .procedure
+            .as_deref()
+            .and_then(|p| self.clause(p))
+    }
+
+    /// The 6.6 test methods a clause-12 procedure carries out.
+    pub fn tests_of<'a>(&'a self, procedure: &'a str) -> impl Iterator<Item = &'a Clause> + 'a {
+        self.clauses
+            .iter()
+            .filter(move |c| c.procedure.as_deref() == Some(procedure))
+    }
+}
+
+/// The id of the enclosing clause: "5.3.1" → "5.3", "5.3.3.1.2.a" → "5.3.3.1.2", "5" → None.
+/// Project ids ("X.5.3.11.bandwidth") have no parent.
+pub fn parent_id(id: &str) -> Option<&str> {
+    if id.starts_with("X.") {
+        return None;
+    }
+    id.rfind('.').map(|i| &id[..i])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_data_loads() {
+        let catalog = load::embedded().unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(catalog.standard, "IEEE 1431-2004");
+    }
+
+    #[test]
+    fn parent_ids() {
+        assert_eq!(parent_id("5.3.1"), Some("5.3"));
+        assert_eq!(parent_id("5.3.3.1.2.a"), Some("5.3.3.1.2"));
+        assert_eq!(parent_id("5"), None);
+        assert_eq!(parent_id("X.5.3.11.bandwidth"), None);
+    }
+}
