@@ -9,3 +9,4 @@ pub mod data;
 pub mod model;
 pub mod quantity;
 pub mod sim;
+pub mod standard;

@@ -3,6 +3,8 @@
 //! Exit codes: 0 success, 1 findings (errors in a specification or in data), 2 the command could not run
 //! (unreadable file, bad arguments).
 
+mod catalog;
+
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -24,6 +26,8 @@ enum Command {
     Simulate(Box<simulate::SimulateArgs>),
     /// Evaluate the 8.3 model equation: output, each term, and the worst case over ranges.
     Eval(Box<eval::EvalArgs>),
+    /// Print the catalog of IEEE 1431-2004: clauses, blanks, Annex C, notes.
+    Catalog(catalog::CatalogArgs),
 }
 
 /// Exit code for findings in the input (a specification error, bad data).
@@ -44,5 +48,6 @@ pub fn main() -> ExitCode {
     match cli.command {
         Command::Simulate(args) => simulate::run(*args),
         Command::Eval(args) => eval::run(*args),
+        Command::Catalog(args) => catalog::run(&args),
     }
 }
