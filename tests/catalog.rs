@@ -4,6 +4,7 @@
 use std::collections::BTreeSet;
 use std::process::Command;
 
+use cvgspec::quantity::{Dimension, Unit};
 use cvgspec::standard::{BlankKind, ClauseRole, Part, catalog, parent_id};
 
 fn fixture(name: &str) -> Vec<String> {
@@ -517,6 +518,78 @@ fn notes_name_existing_clauses_and_cover_the_known_contradictions() {
     assert!(has(&["5.3.2.1.1", "6.6.9.2.1"]));
     assert!(has(&["5.3.2.2.1", "12.9.4.3.1"]));
     assert!(has(&["12.12.4.1", "8.3"]));
+}
+
+#[test]
+fn every_unit_parses_to_a_dimension_of_its_blank() {
+    for c in &catalog().clauses {
+        for b in &c.blanks {
+            assert_eq!(b.units.is_empty(), b.dimensions.is_empty(), "{}", b.path);
+            for u in &b.units {
+                assert!(
+                    b.dimensions.iter().any(|&d| Unit::parse_for(u, d).is_ok()),
+                    "unit {u} of {} has none of the blank's dimensions",
+                    b.path
+                );
+            }
+            for u in &b.tolerance_units {
+                // A tolerance is in the nominal's dimension or relative to it (ppm, %).
+                let ok = b
+                    .dimensions
+                    .iter()
+                    .chain([&Dimension::DIMENSIONLESS])
+                    .any(|&d| Unit::parse_for(u, d).is_ok());
+                assert!(ok, "tolerance unit {u} of {}", b.path);
+            }
+        }
+    }
+}
+
+#[test]
+fn blank_dimensions_are_the_quantities_of_the_standard() {
+    let cat = catalog();
+    let dims = |path: &str| cat.blank_by_path(path).expect(path).1.dimensions.clone();
+    assert_eq!(
+        dims("requirements.input_rate_limits.ranges.0.positive"),
+        [Dimension::ANGULAR_RATE]
+    );
+    // "[g, ____]" of 5.4.4 is the gram, not gravity.
+    assert_eq!(
+        dims("requirements.mechanical.weight.value"),
+        [Dimension::MASS]
+    );
+    assert_eq!(
+        dims("requirements.environmental.environments.mechanical_shock.levels.0.peak"),
+        [Dimension::ACCELERATION]
+    );
+    assert_eq!(
+        dims("requirements.drift_rate.random.angle_random_walk.limit"),
+        [Dimension::ANGLE_RANDOM_WALK]
+    );
+    assert_eq!(
+        dims("requirements.drift_rate.random.rate_random_walk.limit"),
+        [Dimension::RATE_RANDOM_WALK]
+    );
+    assert_eq!(
+        dims("requirements.operating_temperature.value"),
+        [Dimension::TEMPERATURE]
+    );
+    // The scale factor's dimension depends on the output type: one per 8.3 form.
+    assert_eq!(dims("requirements.scale_factor.ranges.0.nominal").len(), 4);
+}
+
+#[test]
+fn model_forms_turn_the_output_into_an_angular_rate() {
+    for m in &catalog().model_forms {
+        let s0 = Unit::parse(&m.s0_unit).expect("S0 unit");
+        let out = Unit::parse(&m.output_unit).expect("output unit");
+        assert_eq!(
+            s0.dimension().checked_mul(out.dimension()),
+            Some(Dimension::ANGULAR_RATE),
+            "{}",
+            m.output
+        );
+    }
 }
 
 // ---- the command line ----

@@ -7,6 +7,8 @@ use std::fmt;
 
 use serde::Deserialize;
 
+use crate::quantity::{Dimension, Unit, UnitError};
+
 use super::{
     Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, TestClass,
     parent_id,
@@ -26,7 +28,7 @@ const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
 const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
 
 /// A defect of the catalog data.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum DataError {
     /// A data file is not valid YAML for its type.
     Parse { file: String, message: String },
@@ -58,6 +60,12 @@ pub enum DataError {
     },
     /// A Part II clause has blanks but serves no test method and gives no absolute paths.
     NoTestNode { id: String },
+    /// A unit of a blank does not parse, or is not of the blank's dimension.
+    Unit {
+        id: String,
+        blank: String,
+        error: UnitError,
+    },
 }
 
 impl fmt::Display for DataError {
@@ -103,6 +111,9 @@ impl fmt::Display for DataError {
                 f,
                 "clause {id} has blanks but carries out no test method to hold them"
             ),
+            DataError::Unit { id, blank, error } => {
+                write!(f, "clause {id}, blank \"{blank}\": {error}")
+            }
         }
     }
 }
@@ -154,6 +165,10 @@ struct RawBlank {
     units: Vec<String>,
     #[serde(default)]
     tolerance_units: Vec<String>,
+    /// Units whose dimensions the blank admits, where the alternatives alone are ambiguous ("g" is
+    /// gravity unless `dimension_of: [kg]` says the blank is a mass) or incomplete.
+    #[serde(default)]
+    dimension_of: Vec<String>,
     #[serde(default)]
     open_unit: bool,
     #[serde(default)]
@@ -202,13 +217,23 @@ fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, 
 
 /// Parses and checks the embedded data.
 pub fn embedded() -> Result<Catalog, DataError> {
+    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES)
+}
+
+/// Parses and checks catalog data given as (file name, text) pairs.
+fn from_sources(
+    clause_files: &[(&str, &str)],
+    annex: (&str, &str),
+    lists: (&str, &str),
+    notes: (&str, &str),
+) -> Result<Catalog, DataError> {
     let mut raw = Vec::new();
-    for file in CLAUSE_FILES {
+    for &file in clause_files {
         raw.extend(parse::<ClauseFile>(file)?.clauses);
     }
-    let annex: AnnexFile = parse(ANNEX_C)?;
-    let lists: ListsFile = parse(LISTS)?;
-    let notes: NotesFile = parse(NOTES)?;
+    let annex: AnnexFile = parse(annex)?;
+    let lists: ListsFile = parse(lists)?;
+    let notes: NotesFile = parse(notes)?;
     build(raw, annex.rows, lists, notes.notes)
 }
 
@@ -355,6 +380,7 @@ fn build(
         };
         let mut blanks = Vec::new();
         for b in &c.blanks {
+            let dimensions = blank_dimensions(&c.id, b)?;
             let paths: Vec<String> = match (&b.key, &b.path) {
                 (Some(k), None) if !holders.is_empty() => {
                     holders.iter().map(|h| format!("{h}.{k}")).collect()
@@ -405,6 +431,7 @@ fn build(
                     choices: b.choices.clone(),
                     open_choice: b.open_choice,
                     path,
+                    dimensions: dimensions.clone(),
                 });
             }
         }
@@ -493,6 +520,51 @@ fn build(
     })
 }
 
+/// The dimensions of a blank's nominal: those of the `dimension_of` units if given, else of its unit
+/// alternatives; every alternative must parse to one of them (`Unit::parse_for` resolves "g" as gram
+/// or gravity). A tolerance unit may instead be relative (ppm, %), i.e. dimensionless.
+fn blank_dimensions(id: &str, b: &RawBlank) -> Result<Vec<Dimension>, DataError> {
+    let err = |error| DataError::Unit {
+        id: id.to_string(),
+        blank: b.name.clone(),
+        error,
+    };
+    let references = if b.dimension_of.is_empty() {
+        &b.units
+    } else {
+        &b.dimension_of
+    };
+    let mut dimensions: Vec<Dimension> = Vec::new();
+    for r in references {
+        let d = Unit::parse(r).map_err(err)?.dimension();
+        if !dimensions.contains(&d) {
+            dimensions.push(d);
+        }
+    }
+    let parses_to = |u: &str, dims: &[Dimension]| -> Result<(), DataError> {
+        let mut last = None;
+        for &d in dims {
+            match Unit::parse_for(u, d) {
+                Ok(_) => return Ok(()),
+                Err(e) => last = Some(e),
+            }
+        }
+        match last {
+            Some(e) => Err(err(e)),
+            None => Ok(()),
+        }
+    };
+    for u in &b.units {
+        parses_to(u, &dimensions)?;
+    }
+    let mut tolerance_dims = dimensions.clone();
+    tolerance_dims.push(Dimension::DIMENSIONLESS);
+    for u in &b.tolerance_units {
+        parses_to(u, &tolerance_dims)?;
+    }
+    Ok(dimensions)
+}
+
 /// The test-method nodes that hold a Part II clause's blanks: the explicit `under` list, or the test
 /// methods carried out by the nearest enclosing procedure (the outermost of them when a test and its
 /// subtests share that procedure).
@@ -561,4 +633,125 @@ fn test_nodes(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LISTS: &str = "standard: S\nacceptance_tests: []\ntest_classes: []\nmodel_forms: []\n";
+    const NOTES: &str = "notes: []\n";
+    const BASE: &str = r#"clauses:
+  - {id: "5", title: R, role: heading, path: requirements}
+  - {id: "5.1", title: A, role: requirement, key: a, summary: s, blanks: [{key: rate, name: rate, kind: value, units: [deg/s]}]}
+  - {id: "6", title: Q, role: heading, path: quality}
+  - {id: "6.6", title: T, role: heading, path: tests}
+  - {id: "6.6.1", title: A test, role: test-method, key: a, procedure: "12.1"}
+  - {id: "12", title: P, role: heading}
+  - {id: "12.1", title: P1, role: procedure, blanks: [{key: results.requirement, name: r, kind: clause-reference}]}
+"#;
+
+    fn load(clauses: &str, annex: &str) -> Result<Catalog, DataError> {
+        from_sources(
+            &[("c.yaml", clauses)],
+            ("a.yaml", annex),
+            ("l.yaml", LISTS),
+            ("n.yaml", NOTES),
+        )
+    }
+
+    /// Clause data, Annex C data, and the defect the loader must report.
+    type Case = (String, &'static str, fn(&DataError) -> bool);
+
+    fn with(extra: &str) -> String {
+        format!("{BASE}{extra}")
+    }
+
+    #[test]
+    fn minimal_data_builds_paths_and_derives_procedures() {
+        let cat = load(BASE, r#"rows: [{requirement: "5.1", tests: ["6.6.1"]}]"#).unwrap();
+        assert_eq!(
+            cat.clause("5.1").unwrap().blanks[0].path,
+            "requirements.a.rate"
+        );
+        assert_eq!(
+            cat.clause("12.1").unwrap().blanks[0].path,
+            "tests.a.results.requirement"
+        );
+        assert_eq!(cat.compliance[0].procedures, ["12.1"]);
+    }
+
+    #[test]
+    fn defects_are_rejected() {
+        let rows = "rows: []";
+        let cases: [Case; 9] = [
+            (
+                with("  - {id: \"5.1\", title: B, role: heading}\n"),
+                rows,
+                |e| matches!(e, DataError::DuplicateId { .. }),
+            ),
+            (
+                with("  - {id: \"7.1\", title: B, role: heading}\n"),
+                rows,
+                |e| matches!(e, DataError::MissingParent { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"6.6.2\", title: B, role: test-method, key: b, procedure: \"5.1\"}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::BadReference { .. }),
+            ),
+            (
+                BASE.to_string(),
+                r#"rows: [{requirement: "5.1", tests: ["6.6.9"]}]"#,
+                |e| matches!(e, DataError::BadReference { .. }),
+            ),
+            (
+                with("  - {id: \"5.2\", title: B, role: requirement, key: a, summary: s}\n"),
+                rows,
+                |e| matches!(e, DataError::DuplicatePath { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"5.2\", title: B, role: requirement, key: b, summary: s, blanks: [{key: reason, name: x, kind: text}]}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::ReservedKey { .. }),
+            ),
+            (
+                with("  - {id: \"5.2\", title: B, role: requirement, key: B-c, summary: s}\n"),
+                rows,
+                |e| matches!(e, DataError::MalformedPath { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"5.2\", title: B, role: requirement, key: b, summary: s, blanks: [{key: x, name: x, kind: value, dimension_of: [kg], units: [deg/s]}]}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::Unit { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"12.2\", title: P2, role: procedure, blanks: [{key: x, name: x, kind: text}]}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::NoTestNode { .. }),
+            ),
+        ];
+        for (clauses, annex, expected) in cases {
+            let err = load(&clauses, annex).expect_err(&clauses);
+            assert!(expected(&err), "{err} for\n{clauses}");
+        }
+    }
+
+    #[test]
+    fn unknown_fields_are_parse_errors() {
+        let err = load(
+            &with("  - {id: \"5.2\", title: B, role: heading, colour: red}\n"),
+            "rows: []",
+        )
+        .expect_err("unknown field");
+        assert!(matches!(err, DataError::Parse { .. }), "{err}");
+    }
 }

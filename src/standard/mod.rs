@@ -12,7 +12,9 @@ mod load;
 
 use std::sync::OnceLock;
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Serialize, Serializer};
+
+use crate::quantity::Dimension;
 
 pub use load::DataError;
 
@@ -119,6 +121,16 @@ pub struct Blank {
     pub open_choice: bool,
     /// Full dot-separated YAML path of the value (`0` segments stand for each item of a list).
     pub path: String,
+    /// The dimensions the nominal value may have: those of the unit alternatives (several where the
+    /// dimension depends on the output type, as for the scale factor of 5.3.2). An open alternative
+    /// takes any unit of one of them. Empty for a plain number or a blank that is not a quantity.
+    /// Serialized as their names ("angular rate").
+    #[serde(serialize_with = "dimension_names", skip_deserializing)]
+    pub dimensions: Vec<Dimension>,
+}
+
+fn dimension_names<S: Serializer>(d: &[Dimension], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(d.iter().map(Dimension::name))
 }
 
 /// One clause of the standard (or of the project part).

@@ -74,7 +74,7 @@ clauses:
     path: requirements.scale_factor
     summary: Nominal scale factor and its tolerance, per input range if they differ.
     blanks:
-      - {key: ranges.0.nominal, name: "scale factor", kind: tolerance, units: ["(deg/s)/V", "(deg/s)/Hz"], open_unit: true, tolerance_units: [ppm, "%"], open_tolerance_unit: true}
+      - {key: ranges.0.nominal, name: "scale factor", kind: tolerance, units: ["(deg/s)/V", "(deg/s)/Hz"], dimension_of: ["(deg/s)/V", "(deg/s)/Hz", "(deg/h)/LSB", "deg/LSB"], open_unit: true, tolerance_units: [ppm, "%"], open_tolerance_unit: true}
   - {id: "5.3.2.1", title: "Gyro scale factor errors", role: requirement, key: errors, summary: "Limits on the deviations of the scale factor from its nominal value."}
   - id: "5.3.2.1.1"
     title: Linearity error
@@ -311,7 +311,7 @@ clauses:
     blanks:
       - {key: index, name: "reference index", kind: choice, choices: [notch, pin, scribe-line], open_choice: true}
       - {key: drawing, name: "drawing or figure", kind: drawing-reference}
-  - {id: "5.4.4", title: "Weight", role: requirement, key: weight, summary: "Mass of the gyro with the parts it includes.", blanks: [{key: value, name: "weight", kind: tolerance, units: [g], open_unit: true, tolerance_units: [g], open_tolerance_unit: true}]}
+  - {id: "5.4.4", title: "Weight", role: requirement, key: weight, summary: "Mass of the gyro with the parts it includes.", blanks: [{key: value, name: "weight", kind: tolerance, dimension_of: [kg], units: [g], open_unit: true, tolerance_units: [g], open_tolerance_unit: true}]}
   - id: "5.4.5"
     title: Seal
     role: requirement
