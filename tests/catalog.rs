@@ -356,6 +356,11 @@ fn every_test_method_has_a_clause_12_procedure_and_annex_c_is_derived() {
     for t in &cat.acceptance_tests {
         assert_eq!(cat.clause(t).map(|c| c.role), Some(ClauseRole::TestMethod));
     }
+    // The trace needs a node to find each requirement in a specification.
+    for r in &cat.compliance {
+        let c = cat.clause(&r.requirement).expect("requirement");
+        assert!(c.path.is_some(), "{} has no node", c.id);
+    }
 }
 
 #[test]

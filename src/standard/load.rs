@@ -265,7 +265,7 @@ fn default_summary(role: ClauseRole, title: &str, parent_title: Option<&str>) ->
     Some(match role {
         ClauseRole::Heading => format!("Groups the subclauses on {title}."),
         ClauseRole::TestMethod => {
-            format!("Includes the {title} test and names the test classes it runs in.")
+            format!("Includes the test method \"{title}\" and names the test classes it runs in.")
         }
         ClauseRole::Procedure => format!("Procedure for {title}; its subclauses give the details."),
         ClauseRole::ProcedurePurpose => format!("Why the {subject} test is run."),

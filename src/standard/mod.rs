@@ -6,7 +6,26 @@
 //! The facts live in the YAML files of `src/standard/data/`, embedded at build time and parsed once by
 //! [`catalog`]. A clause number, a title or an Annex C row is written there exactly once; everything else
 //! (YAML paths, the procedures of Annex C rows, the blanks of shared Part II outlines) is derived by
-//! [`load`](self::load) and checked by the tests of this module and of `tests/catalog.rs`.
+//! `load` and checked by the tests of this module and of `tests/catalog.rs`.
+//!
+//! # Where each clause lives in the writer's YAML document
+//! - Sections: `document` (blanks of clauses 3 and 9), `gyro` (5.1 and the project's mode and output
+//!   choices), `documents` (4), `requirements` (5), `quality` (6 except 6.6), `tests` (6.6 and the
+//!   blanks of the clause-12 procedures), `delivery` (7), `notes` (8), `conditions` (11), `project`.
+//! - A subclause's node is below its enclosing clause's node, keyed by a short snake_case word from
+//!   its title; where that reads better it is one level flatter (5.3.1 is
+//!   `requirements.input_rate_limits`, 5.3.3.1.1 is `requirements.drift_rate.bias`).
+//! - A `0` segment stands for every item of a list the writer may repeat: input rate ranges,
+//!   scale factors per range, applicable documents, the exposure levels of each 5.6.4 environment
+//!   (each level names the sets of 5.6.1 to 5.6.3.3 it applies to in `levels.0.applies_to`).
+//! - Clause-12 clauses have no node of their own. Their blanks sit below the node of the 6.6 test
+//!   method the nearest enclosing procedure carries out (`setup.…` and `results.…` keys): 12.10.3 fills
+//!   `tests.input_rate_limits.setup.…`, 12.9.4.2.2 fills `tests.scale_factor_series.errors.asymmetry.
+//!   results.requirement`. Where one procedure serves several methods the outermost one holds them
+//!   (12.9.3.1 under `tests.scale_factor_series`), unless the data names the methods: the four
+//!   blanks of the generic 12.17 outline are repeated under every `tests.environment.<environment>`.
+//! - Parameters the standard gives no blank for are project clauses ("X.…", [`Part::Project`]), each
+//!   one blank at `project.<name>` (or `gyro.mode` / `gyro.output`).
 
 mod load;
 
