@@ -390,6 +390,39 @@ fn procedure_mapping_follows_the_standard() {
 }
 
 #[test]
+fn every_test_method_verifies_a_requirement_through_annex_c_or_the_trace_links() {
+    // 6.6: no test method without a clause-5 requirement. A series counts through its subtests;
+    // only 6.6.17.19 ("Other") is left to a writer-added requirement (see notes).
+    let cat = catalog();
+    let verified: BTreeSet<&str> = cat
+        .clauses
+        .iter()
+        .filter(|c| c.part == Part::I)
+        .flat_map(|c| cat.tests_for(&c.id))
+        .collect();
+    let unverified: Vec<&str> = cat
+        .clauses
+        .iter()
+        .filter(|c| c.role == ClauseRole::TestMethod)
+        .filter(|c| {
+            let below = format!("{}.", c.id);
+            !verified.iter().any(|v| *v == c.id || v.starts_with(&below))
+        })
+        .map(|c| c.id.as_str())
+        .collect();
+    assert_eq!(unverified, ["6.6.17.19"]);
+    for l in &cat.trace_links {
+        assert!(cat.notes.iter().any(|n| n.clauses.first() == Some(&l.note)));
+        let tests: Vec<&str> = cat.tests_for(&l.requirement).collect();
+        assert!(l.tests.iter().all(|t| tests.contains(&t.as_str())));
+    }
+    assert_eq!(
+        cat.tests_for("5.6.4.4").collect::<Vec<_>>(),
+        ["6.6.9.3.1", "6.6.17.1"]
+    );
+}
+
+#[test]
 fn shared_procedure_blanks_are_expanded_under_each_test() {
     let cat = catalog();
     let outline = cat.clause("12.17.1.4").expect("12.17.1.4");
@@ -661,6 +694,14 @@ fn human_notes_snapshot() {
     let (code, out) = run(&["catalog", "--notes"]);
     assert_eq!(code, 0);
     insta::assert_snapshot!("catalog_notes", out);
+}
+
+#[test]
+fn human_outline_snapshot() {
+    // The whole catalog as a reviewer reads it: any change to the data shows in review.
+    let (code, out) = run(&["catalog"]);
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("catalog_outline", out);
 }
 
 #[test]

@@ -148,6 +148,16 @@ fn outline(cat: &Catalog) -> String {
             );
         }
     }
+    let _ = writeln!(s, "\nTrace links added to Annex C (see --notes)");
+    for l in &cat.trace_links {
+        let _ = writeln!(
+            s,
+            "  {}  {}  ({})",
+            l.requirement,
+            l.tests.join(", "),
+            l.procedures.join(", ")
+        );
+    }
     let _ = writeln!(
         s,
         "\n6.2.1 — Usual acceptance tests\n  {}",

@@ -11,7 +11,7 @@ use crate::quantity::{Dimension, Unit, UnitError};
 
 use super::{
     Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, TestClass,
-    parent_id,
+    TraceLink, parent_id,
 };
 
 /// Keys the specification loader handles on every clause node; no blank may use them.
@@ -26,6 +26,7 @@ const CLAUSE_FILES: [(&str, &str); 3] = [
 const ANNEX_C: (&str, &str) = ("annex_c.yaml", include_str!("data/annex_c.yaml"));
 const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
 const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
+const TRACE: (&str, &str) = ("trace.yaml", include_str!("data/trace.yaml"));
 
 /// A defect of the catalog data.
 #[derive(Debug, Clone, PartialEq)]
@@ -204,6 +205,20 @@ struct ListsFile {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct TraceFile {
+    links: Vec<RawLink>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLink {
+    requirement: String,
+    tests: Vec<String>,
+    note: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct NotesFile {
     notes: Vec<Note>,
 }
@@ -217,7 +232,7 @@ fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, 
 
 /// Parses and checks the embedded data.
 pub fn embedded() -> Result<Catalog, DataError> {
-    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES)
+    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE)
 }
 
 /// Parses and checks catalog data given as (file name, text) pairs.
@@ -226,6 +241,7 @@ fn from_sources(
     annex: (&str, &str),
     lists: (&str, &str),
     notes: (&str, &str),
+    trace: (&str, &str),
 ) -> Result<Catalog, DataError> {
     let mut raw = Vec::new();
     for &file in clause_files {
@@ -234,7 +250,8 @@ fn from_sources(
     let annex: AnnexFile = parse(annex)?;
     let lists: ListsFile = parse(lists)?;
     let notes: NotesFile = parse(notes)?;
-    build(raw, annex.rows, lists, notes.notes)
+    let trace: TraceFile = parse(trace)?;
+    build(raw, annex.rows, lists, notes.notes, trace.links)
 }
 
 fn part_of(id: &str) -> Part {
@@ -285,6 +302,7 @@ fn build(
     rows: Vec<RawRow>,
     lists: ListsFile,
     notes: Vec<Note>,
+    links: Vec<RawLink>,
 ) -> Result<Catalog, DataError> {
     // Pass 1: ids, parents, node paths.
     let mut index: BTreeMap<String, usize> = BTreeMap::new();
@@ -457,32 +475,53 @@ fn build(
         });
     }
 
-    // Annex C: tests must be 6.6 methods; procedures are derived from them.
-    let mut compliance = Vec::with_capacity(rows.len());
-    for r in rows {
-        if !index.contains_key(r.requirement.as_str()) || !r.requirement.starts_with("5") {
+    // Annex C and the trace links: tests must be 6.6 methods; procedures are derived from them.
+    let procedures_of = |requirement: &str, tests: &[String]| -> Result<Vec<String>, DataError> {
+        if !index.contains_key(requirement) || !requirement.starts_with('5') {
             return Err(DataError::BadReference {
                 id: "Annex C".into(),
-                reference: r.requirement.clone(),
+                reference: requirement.to_string(),
                 reason: "not a clause-5 requirement".into(),
             });
         }
-        let mut procedures = Vec::with_capacity(r.tests.len());
-        for t in &r.tests {
-            let proc_id = index
-                .get(t.as_str())
-                .and_then(|&j| raw[j].procedure.clone())
-                .ok_or_else(|| DataError::BadReference {
-                    id: r.requirement.clone(),
-                    reference: t.clone(),
-                    reason: "an Annex C test must be a 6.6 test method with a procedure".into(),
-                })?;
-            procedures.push(proc_id);
-        }
+        tests
+            .iter()
+            .map(|t| {
+                index
+                    .get(t.as_str())
+                    .and_then(|&j| raw[j].procedure.clone())
+                    .ok_or_else(|| DataError::BadReference {
+                        id: requirement.to_string(),
+                        reference: t.clone(),
+                        reason: "a test must be a 6.6 test method with a procedure".into(),
+                    })
+            })
+            .collect()
+    };
+    let mut compliance = Vec::with_capacity(rows.len());
+    for r in rows {
+        let procedures = procedures_of(&r.requirement, &r.tests)?;
         compliance.push(ComplianceRow {
             requirement: r.requirement,
             tests: r.tests,
             procedures,
+        });
+    }
+    let mut trace_links = Vec::with_capacity(links.len());
+    for l in links {
+        let procedures = procedures_of(&l.requirement, &l.tests)?;
+        if !notes.iter().any(|n| n.clauses.first() == Some(&l.note)) {
+            return Err(DataError::BadReference {
+                id: l.requirement.clone(),
+                reference: l.note.clone(),
+                reason: "a trace link must name a note by its first clause".into(),
+            });
+        }
+        trace_links.push(TraceLink {
+            requirement: l.requirement,
+            tests: l.tests,
+            procedures,
+            note: l.note,
         });
     }
     for t in &lists.acceptance_tests {
@@ -517,6 +556,7 @@ fn build(
         test_classes: lists.test_classes,
         model_forms: lists.model_forms,
         notes,
+        trace_links,
     })
 }
 
@@ -657,6 +697,7 @@ mod tests {
             ("a.yaml", annex),
             ("l.yaml", LISTS),
             ("n.yaml", NOTES),
+            ("t.yaml", "links: []"),
         )
     }
 

@@ -184,6 +184,19 @@ pub struct ComplianceRow {
     pub procedures: Vec<String>,
 }
 
+/// A requirement-to-test link the trace adds to Annex C, as a note's resolution.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TraceLink {
+    /// The clause-5 requirement (a lettered item or a clause Annex C leaves without this test).
+    pub requirement: String,
+    /// The 6.6 test methods that also verify it.
+    pub tests: Vec<String>,
+    /// Derived: the clause-12 procedure of each test.
+    pub procedures: Vec<String>,
+    /// The first clause of the note that explains the link.
+    pub note: String,
+}
+
 /// An inconsistency of the standard and how this project resolves it.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Note {
@@ -238,6 +251,8 @@ pub struct Catalog {
     pub model_forms: Vec<ModelForm>,
     /// The standard's own inconsistencies and their resolutions.
     pub notes: Vec<Note>,
+    /// Links the trace adds to Annex C to apply those resolutions.
+    pub trace_links: Vec<TraceLink>,
 }
 
 /// The catalog, parsed once from the embedded data.
@@ -273,6 +288,18 @@ impl Catalog {
         self.clauses
             .iter()
             .filter(move |c| parent_id(&c.id) == Some(id))
+    }
+
+    /// The test methods that verify a requirement: its Annex C row, then the trace links.
+    pub fn tests_for<'a>(&'a self, requirement: &'a str) -> impl Iterator<Item = &'a str> + 'a {
+        let row = self.compliance_for(requirement).into_iter();
+        let links = self
+            .trace_links
+            .iter()
+            .filter(move |l| l.requirement == requirement);
+        row.flat_map(|r| r.tests.iter())
+            .chain(links.flat_map(|l| l.tests.iter()))
+            .map(String::as_str)
     }
 
     /// The Annex C row of a clause-5 requirement.

@@ -113,3 +113,7 @@ notes:
   - clauses: ["5.5.9", "12.2.3.3"]
     issue: 5.5.9 states the dielectric test time as nominal ± tolerance, 12.2.3.3 as one hold time.
     resolution: The hold time of 12.2.3.3 is a single value that must lie within the 5.5.9 tolerance.
+
+  - clauses: ["6.6.8", "6.6.9", "6.6.11", "6.6.12"]
+    issue: Annex C cites the drift rate and alignment test series (6.6.11, 6.6.12) as tests of their own but never the operating temperature and scale factor series (6.6.8, 6.6.9), only their subtests.
+    resolution: A test series verifies what its included subtests verify; a series node with no subtest of its own included verifies the requirements its Annex C rows name, if any.
