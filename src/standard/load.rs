@@ -276,23 +276,64 @@ fn well_formed(path: &str) -> bool {
         })
 }
 
-fn default_summary(role: ClauseRole, title: &str, parent_title: Option<&str>) -> Option<String> {
-    let subject = parent_title.unwrap_or(title).to_lowercase();
-    let title = title.to_lowercase();
+/// Lower-cases the first letter of a title unless the first word is an acronym ("ESD").
+fn lower_first(title: &str) -> String {
+    let mut chars = title.chars();
+    match (chars.next(), chars.next()) {
+        (Some(a), Some(b)) if !b.is_uppercase() => a
+            .to_lowercase()
+            .chain(title[a.len_utf8()..].chars())
+            .collect(),
+        _ => title.to_string(),
+    }
+}
+
+/// "the leak test", "the polarity test", "the drift rate test series".
+fn test_phrase(subject: &str) -> String {
+    let subject = lower_first(subject);
+    if ["test", "tests", "series"]
+        .iter()
+        .any(|end| subject.ends_with(end))
+    {
+        format!("the {subject}")
+    } else {
+        format!("the {subject} test")
+    }
+}
+
+/// The summary of a clause whose role says what it holds (headings, test methods, procedure
+/// subclauses); other roles carry a summary in the data.
+fn default_summary(
+    role: ClauseRole,
+    title: &str,
+    parent: Option<(&str, ClauseRole)>,
+) -> Option<String> {
+    let subject = parent.map_or(title, |(t, _)| t);
     Some(match role {
-        ClauseRole::Heading => format!("Groups the subclauses on {title}."),
-        ClauseRole::TestMethod => {
-            format!("Includes the test method \"{title}\" and names the test classes it runs in.")
-        }
-        ClauseRole::Procedure => format!("Procedure for {title}; its subclauses give the details."),
-        ClauseRole::ProcedurePurpose => format!("Why the {subject} test is run."),
-        ClauseRole::ProcedureEquipment => format!(
-            "The equipment the {subject} test needs besides the standard operating equipment."
+        ClauseRole::Heading => format!("Groups the subclauses on {}.", lower_first(title)),
+        ClauseRole::TestMethod => match parent {
+            Some((p, ClauseRole::TestMethod)) => format!(
+                "Includes the test method \"{title}\" of {} and names the test classes it runs in.",
+                lower_first(p)
+            ),
+            _ => format!(
+                "Includes the test method \"{title}\" and names the test classes it runs in."
+            ),
+        },
+        ClauseRole::Procedure => format!(
+            "Procedure for {}; its subclauses give the details.",
+            lower_first(title)
         ),
-        ClauseRole::Setup => format!("How the {subject} test is set up and run."),
-        ClauseRole::Results => {
-            format!("How the {subject} results are reduced and which requirement they must meet.")
-        }
+        ClauseRole::ProcedurePurpose => format!("Why {} is run.", test_phrase(subject)),
+        ClauseRole::ProcedureEquipment => format!(
+            "The equipment {} needs besides the standard operating equipment.",
+            test_phrase(subject)
+        ),
+        ClauseRole::Setup => format!("How {} is set up and run.", test_phrase(subject)),
+        ClauseRole::Results => format!(
+            "How the results of {} are reduced and which requirement they must meet.",
+            test_phrase(subject)
+        ),
         _ => return None,
     })
 }
@@ -453,15 +494,15 @@ fn build(
                 });
             }
         }
-        let parent_title = parent_id(&c.id).map(|p| raw[index[p]].title.as_str());
+        let parent = parent_id(&c.id).map(|p| (raw[index[p]].title.as_str(), raw[index[p]].role));
         let summary = match &c.summary {
             Some(s) => s.clone(),
-            None => default_summary(c.role, &c.title, parent_title).ok_or_else(|| {
-                DataError::PathSpec {
+            None => {
+                default_summary(c.role, &c.title, parent).ok_or_else(|| DataError::PathSpec {
                     id: c.id.clone(),
                     reason: "this role needs an explicit summary".into(),
-                }
-            })?,
+                })?
+            }
         };
         clauses.push(Clause {
             id: c.id.clone(),
