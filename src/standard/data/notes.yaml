@@ -6,8 +6,8 @@ notes:
     issue: Annex C gives the test method of 5.8.2 (MTBF) as "6.19", a clause that does not exist; the reliability test is 6.6.19.
     resolution: Plain misprint. The compliance row of 5.8.2 lists 6.6.19.
 
-  - clauses: ["6.2.1", "6.6.10"]
-    issue: The acceptance list of 6.2.1 calls 6.6.10 "Input Rate Test Series"; 6.6 and Annex C call it the input rate limits test.
+  - clauses: ["6.2.1", "6.6.10", "6.6.12.1"]
+    issue: The acceptance list of 6.2.1 calls 6.6.10 "Input Rate Test Series", where 6.6 and Annex C call it the input rate limits test, and 6.6.12.1 "Input Axis Misalignment (Nominal)", where 6.6 has "Misalignment (nominal)".
     resolution: Test methods are referred to by id. The catalog keeps the 6.6 title; the acceptance list stores ids only.
 
   - clauses: ["12.2.4", "5.5.11", "6.6.17.15", "6.6.2"]
