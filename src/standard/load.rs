@@ -7,9 +7,11 @@ use std::fmt;
 
 use serde::Deserialize;
 
+use crate::quantity::{Dimension, Unit, UnitError};
+
 use super::{
     Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, TestClass,
-    parent_id,
+    TraceLink, parent_id,
 };
 
 /// Keys the specification loader handles on every clause node; no blank may use them.
@@ -24,9 +26,10 @@ const CLAUSE_FILES: [(&str, &str); 3] = [
 const ANNEX_C: (&str, &str) = ("annex_c.yaml", include_str!("data/annex_c.yaml"));
 const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
 const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
+const TRACE: (&str, &str) = ("trace.yaml", include_str!("data/trace.yaml"));
 
 /// A defect of the catalog data.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum DataError {
     /// A data file is not valid YAML for its type.
     Parse { file: String, message: String },
@@ -58,6 +61,12 @@ pub enum DataError {
     },
     /// A Part II clause has blanks but serves no test method and gives no absolute paths.
     NoTestNode { id: String },
+    /// A unit of a blank does not parse, or is not of the blank's dimension.
+    Unit {
+        id: String,
+        blank: String,
+        error: UnitError,
+    },
 }
 
 impl fmt::Display for DataError {
@@ -103,6 +112,9 @@ impl fmt::Display for DataError {
                 f,
                 "clause {id} has blanks but carries out no test method to hold them"
             ),
+            DataError::Unit { id, blank, error } => {
+                write!(f, "clause {id}, blank \"{blank}\": {error}")
+            }
         }
     }
 }
@@ -154,6 +166,10 @@ struct RawBlank {
     units: Vec<String>,
     #[serde(default)]
     tolerance_units: Vec<String>,
+    /// Units whose dimensions the blank admits, where the alternatives alone are ambiguous ("g" is
+    /// gravity unless `dimension_of: [kg]` says the blank is a mass) or incomplete.
+    #[serde(default)]
+    dimension_of: Vec<String>,
     #[serde(default)]
     open_unit: bool,
     #[serde(default)]
@@ -189,6 +205,20 @@ struct ListsFile {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct TraceFile {
+    links: Vec<RawLink>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLink {
+    requirement: String,
+    tests: Vec<String>,
+    note: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct NotesFile {
     notes: Vec<Note>,
 }
@@ -202,14 +232,26 @@ fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, 
 
 /// Parses and checks the embedded data.
 pub fn embedded() -> Result<Catalog, DataError> {
+    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE)
+}
+
+/// Parses and checks catalog data given as (file name, text) pairs.
+fn from_sources(
+    clause_files: &[(&str, &str)],
+    annex: (&str, &str),
+    lists: (&str, &str),
+    notes: (&str, &str),
+    trace: (&str, &str),
+) -> Result<Catalog, DataError> {
     let mut raw = Vec::new();
-    for file in CLAUSE_FILES {
+    for &file in clause_files {
         raw.extend(parse::<ClauseFile>(file)?.clauses);
     }
-    let annex: AnnexFile = parse(ANNEX_C)?;
-    let lists: ListsFile = parse(LISTS)?;
-    let notes: NotesFile = parse(NOTES)?;
-    build(raw, annex.rows, lists, notes.notes)
+    let annex: AnnexFile = parse(annex)?;
+    let lists: ListsFile = parse(lists)?;
+    let notes: NotesFile = parse(notes)?;
+    let trace: TraceFile = parse(trace)?;
+    build(raw, annex.rows, lists, notes.notes, trace.links)
 }
 
 fn part_of(id: &str) -> Part {
@@ -234,23 +276,64 @@ fn well_formed(path: &str) -> bool {
         })
 }
 
-fn default_summary(role: ClauseRole, title: &str, parent_title: Option<&str>) -> Option<String> {
-    let subject = parent_title.unwrap_or(title).to_lowercase();
-    let title = title.to_lowercase();
+/// Lower-cases the first letter of a title unless the first word is an acronym ("ESD").
+fn lower_first(title: &str) -> String {
+    let mut chars = title.chars();
+    match (chars.next(), chars.next()) {
+        (Some(a), Some(b)) if !b.is_uppercase() => a
+            .to_lowercase()
+            .chain(title[a.len_utf8()..].chars())
+            .collect(),
+        _ => title.to_string(),
+    }
+}
+
+/// "the leak test", "the polarity test", "the drift rate test series".
+fn test_phrase(subject: &str) -> String {
+    let subject = lower_first(subject);
+    if ["test", "tests", "series"]
+        .iter()
+        .any(|end| subject.ends_with(end))
+    {
+        format!("the {subject}")
+    } else {
+        format!("the {subject} test")
+    }
+}
+
+/// The summary of a clause whose role says what it holds (headings, test methods, procedure
+/// subclauses); other roles carry a summary in the data.
+fn default_summary(
+    role: ClauseRole,
+    title: &str,
+    parent: Option<(&str, ClauseRole)>,
+) -> Option<String> {
+    let subject = parent.map_or(title, |(t, _)| t);
     Some(match role {
-        ClauseRole::Heading => format!("Groups the subclauses on {title}."),
-        ClauseRole::TestMethod => {
-            format!("Includes the {title} test and names the test classes it runs in.")
-        }
-        ClauseRole::Procedure => format!("Procedure for {title}; its subclauses give the details."),
-        ClauseRole::ProcedurePurpose => format!("Why the {subject} test is run."),
-        ClauseRole::ProcedureEquipment => format!(
-            "The equipment the {subject} test needs besides the standard operating equipment."
+        ClauseRole::Heading => format!("Groups the subclauses on {}.", lower_first(title)),
+        ClauseRole::TestMethod => match parent {
+            Some((p, ClauseRole::TestMethod)) => format!(
+                "Includes the test method \"{title}\" of {} and names the test classes it runs in.",
+                lower_first(p)
+            ),
+            _ => format!(
+                "Includes the test method \"{title}\" and names the test classes it runs in."
+            ),
+        },
+        ClauseRole::Procedure => format!(
+            "Procedure for {}; its subclauses give the details.",
+            lower_first(title)
         ),
-        ClauseRole::Setup => format!("How the {subject} test is set up and run."),
-        ClauseRole::Results => {
-            format!("How the {subject} results are reduced and which requirement they must meet.")
-        }
+        ClauseRole::ProcedurePurpose => format!("Why {} is run.", test_phrase(subject)),
+        ClauseRole::ProcedureEquipment => format!(
+            "The equipment {} needs besides the standard operating equipment.",
+            test_phrase(subject)
+        ),
+        ClauseRole::Setup => format!("How {} is set up and run.", test_phrase(subject)),
+        ClauseRole::Results => format!(
+            "How the results of {} are reduced and which requirement they must meet.",
+            test_phrase(subject)
+        ),
         _ => return None,
     })
 }
@@ -260,6 +343,7 @@ fn build(
     rows: Vec<RawRow>,
     lists: ListsFile,
     notes: Vec<Note>,
+    links: Vec<RawLink>,
 ) -> Result<Catalog, DataError> {
     // Pass 1: ids, parents, node paths.
     let mut index: BTreeMap<String, usize> = BTreeMap::new();
@@ -355,6 +439,7 @@ fn build(
         };
         let mut blanks = Vec::new();
         for b in &c.blanks {
+            let dimensions = blank_dimensions(&c.id, b)?;
             let paths: Vec<String> = match (&b.key, &b.path) {
                 (Some(k), None) if !holders.is_empty() => {
                     holders.iter().map(|h| format!("{h}.{k}")).collect()
@@ -405,18 +490,19 @@ fn build(
                     choices: b.choices.clone(),
                     open_choice: b.open_choice,
                     path,
+                    dimensions: dimensions.clone(),
                 });
             }
         }
-        let parent_title = parent_id(&c.id).map(|p| raw[index[p]].title.as_str());
+        let parent = parent_id(&c.id).map(|p| (raw[index[p]].title.as_str(), raw[index[p]].role));
         let summary = match &c.summary {
             Some(s) => s.clone(),
-            None => default_summary(c.role, &c.title, parent_title).ok_or_else(|| {
-                DataError::PathSpec {
+            None => {
+                default_summary(c.role, &c.title, parent).ok_or_else(|| DataError::PathSpec {
                     id: c.id.clone(),
                     reason: "this role needs an explicit summary".into(),
-                }
-            })?,
+                })?
+            }
         };
         clauses.push(Clause {
             id: c.id.clone(),
@@ -430,32 +516,53 @@ fn build(
         });
     }
 
-    // Annex C: tests must be 6.6 methods; procedures are derived from them.
-    let mut compliance = Vec::with_capacity(rows.len());
-    for r in rows {
-        if !index.contains_key(r.requirement.as_str()) || !r.requirement.starts_with("5") {
+    // Annex C and the trace links: tests must be 6.6 methods; procedures are derived from them.
+    let procedures_of = |requirement: &str, tests: &[String]| -> Result<Vec<String>, DataError> {
+        if !index.contains_key(requirement) || !requirement.starts_with('5') {
             return Err(DataError::BadReference {
                 id: "Annex C".into(),
-                reference: r.requirement.clone(),
+                reference: requirement.to_string(),
                 reason: "not a clause-5 requirement".into(),
             });
         }
-        let mut procedures = Vec::with_capacity(r.tests.len());
-        for t in &r.tests {
-            let proc_id = index
-                .get(t.as_str())
-                .and_then(|&j| raw[j].procedure.clone())
-                .ok_or_else(|| DataError::BadReference {
-                    id: r.requirement.clone(),
-                    reference: t.clone(),
-                    reason: "an Annex C test must be a 6.6 test method with a procedure".into(),
-                })?;
-            procedures.push(proc_id);
-        }
+        tests
+            .iter()
+            .map(|t| {
+                index
+                    .get(t.as_str())
+                    .and_then(|&j| raw[j].procedure.clone())
+                    .ok_or_else(|| DataError::BadReference {
+                        id: requirement.to_string(),
+                        reference: t.clone(),
+                        reason: "a test must be a 6.6 test method with a procedure".into(),
+                    })
+            })
+            .collect()
+    };
+    let mut compliance = Vec::with_capacity(rows.len());
+    for r in rows {
+        let procedures = procedures_of(&r.requirement, &r.tests)?;
         compliance.push(ComplianceRow {
             requirement: r.requirement,
             tests: r.tests,
             procedures,
+        });
+    }
+    let mut trace_links = Vec::with_capacity(links.len());
+    for l in links {
+        let procedures = procedures_of(&l.requirement, &l.tests)?;
+        if !notes.iter().any(|n| n.clauses.first() == Some(&l.note)) {
+            return Err(DataError::BadReference {
+                id: l.requirement.clone(),
+                reference: l.note.clone(),
+                reason: "a trace link must name a note by its first clause".into(),
+            });
+        }
+        trace_links.push(TraceLink {
+            requirement: l.requirement,
+            tests: l.tests,
+            procedures,
+            note: l.note,
         });
     }
     for t in &lists.acceptance_tests {
@@ -490,7 +597,53 @@ fn build(
         test_classes: lists.test_classes,
         model_forms: lists.model_forms,
         notes,
+        trace_links,
     })
+}
+
+/// The dimensions of a blank's nominal: those of the `dimension_of` units if given, else of its unit
+/// alternatives; every alternative must parse to one of them (`Unit::parse_for` resolves "g" as gram
+/// or gravity). A tolerance unit may instead be relative (ppm, %), i.e. dimensionless.
+fn blank_dimensions(id: &str, b: &RawBlank) -> Result<Vec<Dimension>, DataError> {
+    let err = |error| DataError::Unit {
+        id: id.to_string(),
+        blank: b.name.clone(),
+        error,
+    };
+    let references = if b.dimension_of.is_empty() {
+        &b.units
+    } else {
+        &b.dimension_of
+    };
+    let mut dimensions: Vec<Dimension> = Vec::new();
+    for r in references {
+        let d = Unit::parse(r).map_err(err)?.dimension();
+        if !dimensions.contains(&d) {
+            dimensions.push(d);
+        }
+    }
+    let parses_to = |u: &str, dims: &[Dimension]| -> Result<(), DataError> {
+        let mut last = None;
+        for &d in dims {
+            match Unit::parse_for(u, d) {
+                Ok(_) => return Ok(()),
+                Err(e) => last = Some(e),
+            }
+        }
+        match last {
+            Some(e) => Err(err(e)),
+            None => Ok(()),
+        }
+    };
+    for u in &b.units {
+        parses_to(u, &dimensions)?;
+    }
+    let mut tolerance_dims = dimensions.clone();
+    tolerance_dims.push(Dimension::DIMENSIONLESS);
+    for u in &b.tolerance_units {
+        parses_to(u, &tolerance_dims)?;
+    }
+    Ok(dimensions)
 }
 
 /// The test-method nodes that hold a Part II clause's blanks: the explicit `under` list, or the test
@@ -561,4 +714,126 @@ fn test_nodes(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LISTS: &str = "standard: S\nacceptance_tests: []\ntest_classes: []\nmodel_forms: []\n";
+    const NOTES: &str = "notes: []\n";
+    const BASE: &str = r#"clauses:
+  - {id: "5", title: R, role: heading, path: requirements}
+  - {id: "5.1", title: A, role: requirement, key: a, summary: s, blanks: [{key: rate, name: rate, kind: value, units: [deg/s]}]}
+  - {id: "6", title: Q, role: heading, path: quality}
+  - {id: "6.6", title: T, role: heading, path: tests}
+  - {id: "6.6.1", title: A test, role: test-method, key: a, procedure: "12.1"}
+  - {id: "12", title: P, role: heading}
+  - {id: "12.1", title: P1, role: procedure, blanks: [{key: results.requirement, name: r, kind: clause-reference}]}
+"#;
+
+    fn load(clauses: &str, annex: &str) -> Result<Catalog, DataError> {
+        from_sources(
+            &[("c.yaml", clauses)],
+            ("a.yaml", annex),
+            ("l.yaml", LISTS),
+            ("n.yaml", NOTES),
+            ("t.yaml", "links: []"),
+        )
+    }
+
+    /// Clause data, Annex C data, and the defect the loader must report.
+    type Case = (String, &'static str, fn(&DataError) -> bool);
+
+    fn with(extra: &str) -> String {
+        format!("{BASE}{extra}")
+    }
+
+    #[test]
+    fn minimal_data_builds_paths_and_derives_procedures() {
+        let cat = load(BASE, r#"rows: [{requirement: "5.1", tests: ["6.6.1"]}]"#).unwrap();
+        assert_eq!(
+            cat.clause("5.1").unwrap().blanks[0].path,
+            "requirements.a.rate"
+        );
+        assert_eq!(
+            cat.clause("12.1").unwrap().blanks[0].path,
+            "tests.a.results.requirement"
+        );
+        assert_eq!(cat.compliance[0].procedures, ["12.1"]);
+    }
+
+    #[test]
+    fn defects_are_rejected() {
+        let rows = "rows: []";
+        let cases: [Case; 9] = [
+            (
+                with("  - {id: \"5.1\", title: B, role: heading}\n"),
+                rows,
+                |e| matches!(e, DataError::DuplicateId { .. }),
+            ),
+            (
+                with("  - {id: \"7.1\", title: B, role: heading}\n"),
+                rows,
+                |e| matches!(e, DataError::MissingParent { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"6.6.2\", title: B, role: test-method, key: b, procedure: \"5.1\"}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::BadReference { .. }),
+            ),
+            (
+                BASE.to_string(),
+                r#"rows: [{requirement: "5.1", tests: ["6.6.9"]}]"#,
+                |e| matches!(e, DataError::BadReference { .. }),
+            ),
+            (
+                with("  - {id: \"5.2\", title: B, role: requirement, key: a, summary: s}\n"),
+                rows,
+                |e| matches!(e, DataError::DuplicatePath { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"5.2\", title: B, role: requirement, key: b, summary: s, blanks: [{key: reason, name: x, kind: text}]}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::ReservedKey { .. }),
+            ),
+            (
+                with("  - {id: \"5.2\", title: B, role: requirement, key: B-c, summary: s}\n"),
+                rows,
+                |e| matches!(e, DataError::MalformedPath { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"5.2\", title: B, role: requirement, key: b, summary: s, blanks: [{key: x, name: x, kind: value, dimension_of: [kg], units: [deg/s]}]}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::Unit { .. }),
+            ),
+            (
+                with(
+                    "  - {id: \"12.2\", title: P2, role: procedure, blanks: [{key: x, name: x, kind: text}]}\n",
+                ),
+                rows,
+                |e| matches!(e, DataError::NoTestNode { .. }),
+            ),
+        ];
+        for (clauses, annex, expected) in cases {
+            let err = load(&clauses, annex).expect_err(&clauses);
+            assert!(expected(&err), "{err} for\n{clauses}");
+        }
+    }
+
+    #[test]
+    fn unknown_fields_are_parse_errors() {
+        let err = load(
+            &with("  - {id: \"5.2\", title: B, role: heading, colour: red}\n"),
+            "rows: []",
+        )
+        .expect_err("unknown field");
+        assert!(matches!(err, DataError::Parse { .. }), "{err}");
+    }
 }

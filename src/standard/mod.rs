@@ -6,13 +6,34 @@
 //! The facts live in the YAML files of `src/standard/data/`, embedded at build time and parsed once by
 //! [`catalog`]. A clause number, a title or an Annex C row is written there exactly once; everything else
 //! (YAML paths, the procedures of Annex C rows, the blanks of shared Part II outlines) is derived by
-//! [`load`](self::load) and checked by the tests of this module and of `tests/catalog.rs`.
+//! `load` and checked by the tests of this module and of `tests/catalog.rs`.
+//!
+//! # Where each clause lives in the writer's YAML document
+//! - Sections: `document` (blanks of clauses 3 and 9), `gyro` (5.1 and the project's mode and output
+//!   choices), `documents` (4), `requirements` (5), `quality` (6 except 6.6), `tests` (6.6 and the
+//!   blanks of the clause-12 procedures), `delivery` (7), `notes` (8), `conditions` (11), `project`.
+//! - A subclause's node is below its enclosing clause's node, keyed by a short snake_case word from
+//!   its title; where that reads better it is one level flatter (5.3.1 is
+//!   `requirements.input_rate_limits`, 5.3.3.1.1 is `requirements.drift_rate.bias`).
+//! - A `0` segment stands for every item of a list the writer may repeat: input rate ranges,
+//!   scale factors per range, applicable documents, the exposure levels of each 5.6.4 environment
+//!   (each level names the sets of 5.6.1 to 5.6.3.3 it applies to in `levels.0.applies_to`).
+//! - Clause-12 clauses have no node of their own. Their blanks sit below the node of the 6.6 test
+//!   method the nearest enclosing procedure carries out (`setup.…` and `results.…` keys): 12.10.3 fills
+//!   `tests.input_rate_limits.setup.…`, 12.9.4.2.2 fills `tests.scale_factor_series.errors.asymmetry.
+//!   results.requirement`. Where one procedure serves several methods the outermost one holds them
+//!   (12.9.3.1 under `tests.scale_factor_series`), unless the data names the methods: the four
+//!   blanks of the generic 12.17 outline are repeated under every `tests.environment.<environment>`.
+//! - Parameters the standard gives no blank for are project clauses ("X.…", [`Part::Project`]), each
+//!   one blank at `project.<name>` (or `gyro.mode` / `gyro.output`).
 
 mod load;
 
 use std::sync::OnceLock;
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Serialize, Serializer};
+
+use crate::quantity::Dimension;
 
 pub use load::DataError;
 
@@ -119,6 +140,16 @@ pub struct Blank {
     pub open_choice: bool,
     /// Full dot-separated YAML path of the value (`0` segments stand for each item of a list).
     pub path: String,
+    /// The dimensions the nominal value may have: those of the unit alternatives (several where the
+    /// dimension depends on the output type, as for the scale factor of 5.3.2). An open alternative
+    /// takes any unit of one of them. Empty for a plain number or a blank that is not a quantity.
+    /// Serialized as their names ("angular rate").
+    #[serde(serialize_with = "dimension_names", skip_deserializing)]
+    pub dimensions: Vec<Dimension>,
+}
+
+fn dimension_names<S: Serializer>(d: &[Dimension], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(d.iter().map(Dimension::name))
 }
 
 /// One clause of the standard (or of the project part).
@@ -151,6 +182,19 @@ pub struct ComplianceRow {
     pub tests: Vec<String>,
     /// Derived: the clause-12 procedure of each test, in the same order.
     pub procedures: Vec<String>,
+}
+
+/// A requirement-to-test link the trace adds to Annex C, as a note's resolution.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TraceLink {
+    /// The clause-5 requirement (a lettered item or a clause Annex C leaves without this test).
+    pub requirement: String,
+    /// The 6.6 test methods that also verify it.
+    pub tests: Vec<String>,
+    /// Derived: the clause-12 procedure of each test.
+    pub procedures: Vec<String>,
+    /// The first clause of the note that explains the link.
+    pub note: String,
 }
 
 /// An inconsistency of the standard and how this project resolves it.
@@ -207,6 +251,8 @@ pub struct Catalog {
     pub model_forms: Vec<ModelForm>,
     /// The standard's own inconsistencies and their resolutions.
     pub notes: Vec<Note>,
+    /// Links the trace adds to Annex C to apply those resolutions.
+    pub trace_links: Vec<TraceLink>,
 }
 
 /// The catalog, parsed once from the embedded data.
@@ -242,6 +288,18 @@ impl Catalog {
         self.clauses
             .iter()
             .filter(move |c| parent_id(&c.id) == Some(id))
+    }
+
+    /// The test methods that verify a requirement: its Annex C row, then the trace links.
+    pub fn tests_for<'a>(&'a self, requirement: &'a str) -> impl Iterator<Item = &'a str> + 'a {
+        let row = self.compliance_for(requirement).into_iter();
+        let links = self
+            .trace_links
+            .iter()
+            .filter(move |l| l.requirement == requirement);
+        row.flat_map(|r| r.tests.iter())
+            .chain(links.flat_map(|l| l.tests.iter()))
+            .map(String::as_str)
     }
 
     /// The Annex C row of a clause-5 requirement.
