@@ -1,16 +1,19 @@
 //! The command line: the only place that prints or chooses an exit code.
 //!
 //! Exit codes: 0 success, 1 findings (errors in a specification or in data), 2 the command could not run
-//! (unreadable file, bad arguments).
+//! (unreadable file, bad arguments, unwritable output).
 
 mod catalog;
+mod check;
+mod eval;
+mod new;
+mod schema;
+mod simulate;
 
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-
-mod eval;
-mod simulate;
 
 /// Write, check and test Coriolis vibratory gyro specifications (IEEE Std 1431-2004).
 #[derive(Debug, Parser)]
@@ -22,12 +25,18 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Validate specifications: YAML, blanks and units, Annex C traceability.
+    Check(Box<check::CheckArgs>),
+    /// Write a fill-in specification with every clause and blank.
+    New(Box<new::NewArgs>),
+    /// Print the JSON Schema of a specification, for editors.
+    Schema(schema::SchemaArgs),
+    /// Print the catalog of IEEE 1431-2004: clauses, blanks, Annex C, notes.
+    Catalog(catalog::CatalogArgs),
     /// Simulate a gyro record: the 8.3 model equation in a Part II test scene.
     Simulate(Box<simulate::SimulateArgs>),
     /// Evaluate the 8.3 model equation: output, each term, and the worst case over ranges.
     Eval(Box<eval::EvalArgs>),
-    /// Print the catalog of IEEE 1431-2004: clauses, blanks, Annex C, notes.
-    Catalog(catalog::CatalogArgs),
 }
 
 /// Exit code for findings in the input (a specification error, bad data).
@@ -37,6 +46,12 @@ pub const EXIT_USAGE: u8 = 2;
 
 /// Parses the arguments, runs the command and returns its exit code.
 pub fn main() -> ExitCode {
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!(
+            "internal error: cvgspec {} failed ({info}).\nThis is a bug in cvgspec, not in your input: please file a report with the command and the input file.",
+            env!("CARGO_PKG_VERSION")
+        );
+    }));
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -46,8 +61,25 @@ pub fn main() -> ExitCode {
         }
     };
     match cli.command {
+        Command::Check(args) => check::run(*args),
+        Command::New(args) => new::run(*args),
+        Command::Schema(args) => schema::run(args),
+        Command::Catalog(args) => catalog::run(&args),
         Command::Simulate(args) => simulate::run(*args),
         Command::Eval(args) => eval::run(*args),
-        Command::Catalog(args) => catalog::run(&args),
+    }
+}
+
+/// Writes to standard output. A closed pipe (`cvgspec … | head`) is not an error; any other write
+/// failure is.
+pub(crate) fn write_stdout(text: &str) -> Result<(), ()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => {
+            eprintln!("error: cannot write to standard output: {e}");
+            Err(())
+        }
     }
 }

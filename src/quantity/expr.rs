@@ -13,7 +13,6 @@
 //! stable function of how the unit was written.
 
 use super::error::UnitError;
-use super::suggest;
 use super::table;
 
 /// Longest unit text accepted (a unit is a few dozen characters; this bounds the work on bad input).
@@ -286,7 +285,7 @@ impl Parser<'_> {
                     .iter()
                     .find(|(word, _)| *word == spelling)
                     .map(|(_, meant)| (*meant).to_string())
-                    .or_else(|| suggest::closest(spelling, table::spellings())),
+                    .or_else(|| crate::suggest::closest_answer(spelling, table::spellings())),
             }),
         }
     }

@@ -7,7 +7,7 @@
 //! (`dimension`); `print` and `eval` spell and compute a parsed expression. Values keep the writer's number text and unit for output and compute in SI
 //! (`number`, `value`); ranges, nominal ± tolerance and statistic qualifiers parse from compact text
 //! or from parts (`range`, `tolerance`, `statistic`). Errors say what was found and what was expected,
-//! with a did-you-mean (`error`, `suggest`).
+//! with a did-you-mean (`error`, `crate::suggest`).
 
 mod dimension;
 mod error;
@@ -17,7 +17,6 @@ mod number;
 mod print;
 mod range;
 mod statistic;
-mod suggest;
 mod table;
 mod tolerance;
 mod unit;

@@ -5,7 +5,6 @@ use std::fmt;
 use std::str::FromStr;
 
 use super::error::QuantityError;
-use super::suggest;
 
 /// How a stated limit is to be read.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -56,7 +55,7 @@ impl Statistic {
             .map(|(stat, _, _)| *stat)
             .ok_or_else(|| QuantityError::UnknownStatistic {
                 found: s.trim().to_string(),
-                suggestion: suggest::closest(
+                suggestion: crate::suggest::closest_answer(
                     &key,
                     SPELLINGS.iter().flat_map(|(_, canonical, aliases)| {
                         std::iter::once((*canonical, *canonical))

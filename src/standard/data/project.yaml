@@ -2,6 +2,9 @@
 # gives no blank for. Ids are "X.<clause the parameter belongs to>.<name>"; nothing here is the
 # standard's. Each is a single blank, at an absolute path.
 clauses:
+  - {id: X.document.title, title: "Specification title", role: project, summary: "The title of the specification document, printed on every rendered page.", blanks: [{path: document.title, name: "title", kind: text}]}
+  - {id: X.document.revision, title: "Specification revision", role: project, summary: "The revision letter or number of the specification document.", blanks: [{path: document.revision, name: "revision", kind: text}]}
+  - {id: X.document.date, title: "Specification date", role: project, summary: "The issue date of this revision (ISO 8601, e.g. 2026-12-13); the only date the rendered documents show.", blanks: [{path: document.date, name: "date", kind: text}]}
   - {id: X.5.1.mode, title: "Operating mode", role: project, summary: "Open-loop, force-rebalance or whole-angle operation (1.3 defines the modes; no clause asks for it).", blanks: [{path: gyro.mode, name: "operating mode", kind: choice, choices: [open-loop, force-rebalance, whole-angle]}]}
   - {id: X.5.1.output, title: "Output type", role: project, summary: "The output type that selects the 8.3 model equation form.", blanks: [{path: gyro.output, name: "output type", kind: choice, choices: [analog, digital, frequency, ratiometric, incremental-angle]}]}
   - {id: X.5.1.quality_factor, title: "Resonator quality factor", role: project, summary: "Quality factor of the sense-mode resonance (for run-down and bandwidth checks).", blanks: [{path: project.quality_factor, name: "quality factor", kind: value}]}

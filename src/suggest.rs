@@ -1,4 +1,5 @@
-//! Did-you-mean: the closest accepted spelling by edit distance, offered only when it is close.
+//! "Did you mean …?" for misspelt keys, units and choices: the closest accepted spelling by edit
+//! distance, offered only when it is close. One implementation for the quantity parser and the loader.
 
 /// Levenshtein distance over Unicode scalar values.
 fn edit_distance(a: &str, b: &str) -> usize {
@@ -20,7 +21,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
 /// for words of three characters or more, the smallest edit distance not above a third of the length
 /// (at least 1) wins, the earliest candidate on ties so the answer is deterministic. Each candidate is `(spelling, answer)`: the answer is what
 /// is suggested (the canonical spelling of the matched one).
-pub(crate) fn closest<'a>(
+pub fn closest_answer<'a>(
     found: &str,
     candidates: impl Iterator<Item = (&'a str, &'a str)> + Clone,
 ) -> Option<String> {
@@ -50,6 +51,15 @@ pub(crate) fn closest<'a>(
     best.map(|(_, answer)| answer.to_string())
 }
 
+/// The candidate closest to `word`, where each candidate is its own answer.
+pub fn closest<'a, I>(word: &str, candidates: I) -> Option<String>
+where
+    I: IntoIterator<Item = &'a str>,
+    I::IntoIter: Clone,
+{
+    closest_answer(word, candidates.into_iter().map(|c| (c, c)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -64,11 +74,27 @@ mod tests {
     }
 
     #[test]
+    fn finds_typos_in_keys() {
+        let keys = ["requirements", "document", "tests"];
+        assert_eq!(
+            closest("requirments", keys),
+            Some("requirements".to_string())
+        );
+        assert_eq!(closest("zzzzzz", keys), None);
+    }
+
+    #[test]
     fn far_candidates_are_not_offered() {
         let c = [("deg", "deg"), ("Hz", "Hz")];
-        assert_eq!(closest("hz", c.iter().copied()), Some("Hz".to_string()));
-        assert_eq!(closest("degs", c.iter().copied()), Some("deg".to_string()));
-        assert_eq!(closest("furlong", c.iter().copied()), None);
-        assert_eq!(closest("B", c.iter().copied()), None);
+        assert_eq!(
+            closest_answer("hz", c.iter().copied()),
+            Some("Hz".to_string())
+        );
+        assert_eq!(
+            closest_answer("degs", c.iter().copied()),
+            Some("deg".to_string())
+        );
+        assert_eq!(closest_answer("furlong", c.iter().copied()), None);
+        assert_eq!(closest_answer("B", c.iter().copied()), None);
     }
 }

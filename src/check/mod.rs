@@ -1,0 +1,65 @@
+//! `cvgspec check`: loading, binding, traceability and the release rules, gathered into one report
+//! per file.
+
+pub mod rules;
+
+use serde::Serialize;
+
+use crate::diagnostic::{self, Diagnostic, Severity};
+use crate::spec::{self, Limits, Loaded, SourceFile};
+use crate::trace::{self, TraceEntry};
+
+/// How strict a check is.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options {
+    /// A release: every empty blank of an included, applicable clause is an error.
+    pub release: bool,
+    /// Loader budgets.
+    pub limits: Limits,
+}
+
+/// The findings and the trace of one file.
+#[derive(Debug, Serialize)]
+pub struct FileReport {
+    /// The path as given.
+    pub path: String,
+    /// Every finding, sorted by position.
+    pub diagnostics: Vec<Diagnostic>,
+    /// The compliance matrix (empty when the file could not be bound).
+    pub trace: Vec<TraceEntry>,
+    /// The source, for printing snippets.
+    #[serde(skip)]
+    pub source: Option<SourceFile>,
+}
+
+impl FileReport {
+    /// The worst severity found, if any.
+    pub fn worst(&self) -> Option<Severity> {
+        self.diagnostics.iter().map(|d| d.severity).max()
+    }
+}
+
+/// Checks one file's bytes.
+pub fn check(path: &str, bytes: &[u8], options: Options) -> FileReport {
+    let Loaded {
+        source,
+        spec,
+        mut diagnostics,
+    } = spec::load(path, bytes, options.limits);
+    let mut trace_entries = Vec::new();
+    if let Some(spec) = &spec {
+        let (entries, trace_diags) = trace::trace(spec);
+        trace_entries = entries;
+        diagnostics.extend(trace_diags);
+        if options.release {
+            diagnostics.extend(rules::empty_blanks(spec));
+        }
+    }
+    diagnostic::sort(&mut diagnostics);
+    FileReport {
+        path: path.to_owned(),
+        diagnostics,
+        trace: trace_entries,
+        source,
+    }
+}

@@ -1,0 +1,235 @@
+//! The JSON Schema (draft 2020-12) that editors use for completion and checking.
+//!
+//! The document's shape comes from the catalog's layout (so the schema names every clause and blank
+//! and cannot drift from the loader); the mapping forms of values and the `additional` section come
+//! from their Rust types through schemars.
+
+use schemars::JsonSchema;
+use serde_json::{Map, Value, json};
+
+use crate::spec::layout::{ADDITIONAL_KEY, LayoutNode, Slot, layout};
+use crate::standard::{Blank, BlankKind, Clause, catalog};
+
+/// `{value, unit}`: the mapping form of a value blank.
+#[derive(JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(dead_code)]
+struct QuantityMapping {
+    /// The number, as written.
+    value: f64,
+    /// The unit, e.g. "deg/h".
+    unit: String,
+}
+
+/// `{min, max, unit}`: the mapping form of a range blank.
+#[derive(JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(dead_code)]
+struct RangeMapping {
+    /// The low end.
+    min: f64,
+    /// The high end.
+    max: f64,
+    /// The unit of both ends.
+    unit: String,
+}
+
+/// `{nominal, tolerance | plus + minus, unit, tolerance_unit}`: the mapping form of nominal ± tolerance.
+#[derive(JsonSchema)]
+#[schemars(deny_unknown_fields)]
+#[allow(dead_code)]
+struct ToleranceMapping {
+    /// The nominal value.
+    nominal: f64,
+    /// A symmetric tolerance.
+    tolerance: Option<f64>,
+    /// The upper tolerance (with `minus`).
+    plus: Option<f64>,
+    /// The lower tolerance, as a magnitude (with `plus`).
+    minus: Option<f64>,
+    /// The nominal's unit.
+    unit: String,
+    /// The tolerance's unit (ppm, % or the nominal's), when it differs from `unit`.
+    tolerance_unit: Option<String>,
+}
+
+/// The schema as pretty JSON text, ending in a newline.
+pub fn schema_text() -> String {
+    let mut s = serde_json::to_string_pretty(&schema()).expect("a JSON value always serializes");
+    s.push('\n');
+    s
+}
+
+/// The schema as a JSON value.
+pub fn schema() -> Value {
+    let mut generator = schemars::generate::SchemaSettings::draft2020_12().into_generator();
+    let quantity = generator.subschema_for::<QuantityMapping>();
+    let range = generator.subschema_for::<RangeMapping>();
+    let tolerance = generator.subschema_for::<ToleranceMapping>();
+    let additions = generator.subschema_for::<crate::spec::AdditionsSchema>();
+    let forms = Forms {
+        quantity: quantity.to_value(),
+        range: range.to_value(),
+        tolerance: tolerance.to_value(),
+    };
+    let mut root = node_schema(layout(), &forms, "");
+    if let Some(props) = root.get_mut("properties").and_then(Value::as_object_mut) {
+        let mut add = additions.to_value();
+        if let Some(o) = add.as_object_mut() {
+            o.insert(
+                "description".into(),
+                json!("Requirements and tests the writer adds beyond the standard's (5.2.3), linked with `verifies:`."),
+            );
+        }
+        props.insert(ADDITIONAL_KEY.into(), add);
+    }
+    let root_obj = root.as_object_mut().expect("node_schema returns an object");
+    root_obj.insert(
+        "$schema".into(),
+        json!("https://json-schema.org/draft/2020-12/schema"),
+    );
+    root_obj.insert(
+        "$id".into(),
+        json!("https://cvgspec.dev/cvgspec.schema.json"),
+    );
+    root_obj.insert(
+        "title".into(),
+        json!(format!("CVG specification ({})", catalog().standard)),
+    );
+    root_obj.insert(
+        "$defs".into(),
+        Value::Object(generator.take_definitions(true).into_iter().collect()),
+    );
+    root
+}
+
+struct Forms {
+    quantity: Value,
+    range: Value,
+    tolerance: Value,
+}
+
+fn describe_clause(c: &Clause) -> String {
+    if c.summary.is_empty() {
+        format!("{} {}", c.id, c.title)
+    } else {
+        format!("{} {}: {}", c.id, c.title, c.summary)
+    }
+}
+
+fn describe_blank(c: &Clause, b: &Blank) -> String {
+    let mut s = format!("{} {}: {}", c.id, c.title, b.name);
+    if !b.units.is_empty() {
+        s.push_str(&format!(
+            " [{}{}]",
+            b.units.join(", "),
+            if b.open_unit { ", …" } else { "" }
+        ));
+    }
+    if !b.tolerance_units.is_empty() {
+        s.push_str(&format!(" ± [{}]", b.tolerance_units.join(", ")));
+    }
+    s
+}
+
+fn nullable(mut alternatives: Vec<Value>, description: String) -> Value {
+    alternatives.push(json!({"type": "null"}));
+    json!({"description": description, "anyOf": alternatives})
+}
+
+fn blank_schema(c: &Clause, b: &Blank, forms: &Forms) -> Value {
+    let d = describe_blank(c, b);
+    let text = json!({"type": "string"});
+    let choices = |open: bool| {
+        let mut v =
+            vec![json!({"enum": b.choices.iter().chain(b.units.iter()).collect::<Vec<_>>()})];
+        if open {
+            v.push(text.clone());
+        }
+        v
+    };
+    match b.kind {
+        BlankKind::Value if b.units.is_empty() && !b.open_unit => {
+            nullable(vec![json!({"type": "number"})], d)
+        }
+        BlankKind::Value => nullable(vec![text, forms.quantity.clone()], d),
+        BlankKind::Range => nullable(vec![text, forms.range.clone()], d),
+        BlankKind::Tolerance => nullable(vec![text, forms.tolerance.clone()], d),
+        BlankKind::Statistic => nullable(choices(true), d),
+        BlankKind::Choice | BlankKind::UnitChoice => nullable(choices(b.open_choice), d),
+        BlankKind::ClauseReference if crate::spec::is_computed(c, b) => nullable(
+            vec![text],
+            format!("{d} (filled by cvgspec from the Annex C trace; leave empty)"),
+        ),
+        BlankKind::Text | BlankKind::DrawingReference | BlankKind::ClauseReference => {
+            nullable(vec![text, json!({"type": "number"})], d)
+        }
+    }
+}
+
+fn reserved(props: &mut Map<String, Value>, clause: &Clause) {
+    props.insert(
+        "applicable".into(),
+        json!({"type": "boolean", "description": format!("false when {} does not apply to this gyro (give `reason`)", clause.id)}),
+    );
+    props.insert(
+        "reason".into(),
+        json!({"type": "string", "description": "why the clause does not apply; printed in the specification"}),
+    );
+    props.insert(
+        "remarks".into(),
+        json!({"type": "string", "description": "the writer's remarks on this clause"}),
+    );
+    if crate::spec::is_test_clause(clause) {
+        let ids: Vec<&str> = catalog()
+            .test_classes
+            .iter()
+            .map(|c| c.id.as_str())
+            .collect();
+        props.insert(
+            "classes".into(),
+            json!({"type": "array", "items": {"enum": ids}, "description": "6.1 test classes this test runs in"}),
+        );
+        props.insert(
+            "verifies".into(),
+            json!({"type": "array", "items": {"type": "string"}, "description": "requirements verified beyond those Annex C maps to this test"}),
+        );
+    }
+}
+
+fn node_schema(node: &LayoutNode, forms: &Forms, path: &str) -> Value {
+    if let Slot::Blank(c, b) = node.slot {
+        return blank_schema(c, b, forms);
+    }
+    let description = match node.slot {
+        Slot::Clause(c) => describe_clause(c),
+        _ => format!("`{}`", if path.is_empty() { "document" } else { path }),
+    };
+    if let Some(item) = &node.item {
+        let items = node_schema(item, forms, &format!("{path}.0"));
+        return json!({"description": description, "type": ["array", "null"], "items": items});
+    }
+    let mut props = Map::new();
+    for (key, child) in &node.children {
+        let p = if path.is_empty() {
+            key.clone()
+        } else {
+            format!("{path}.{key}")
+        };
+        props.insert(key.clone(), node_schema(child, forms, &p));
+    }
+    if let Slot::Clause(c) = node.slot {
+        reserved(&mut props, c);
+    }
+    let types = if path.is_empty() {
+        json!("object")
+    } else {
+        json!(["object", "null"])
+    };
+    json!({
+        "description": description,
+        "type": types,
+        "properties": props,
+        "additionalProperties": false,
+    })
+}

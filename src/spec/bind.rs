@@ -1,0 +1,442 @@
+//! Binding the YAML tree to the layout: every key is a clause, a blank, a reserved key or a mistake.
+
+use std::collections::BTreeMap;
+
+use super::additions;
+use super::fill;
+use super::layout::{ADDITIONAL_KEY, LayoutNode, RESERVED_KEYS, Slot, layout};
+use super::node::{Key, Node, Value};
+use super::{ClauseNode, EmptyBlank, Filled, Spec};
+use crate::diagnostic::{Diagnostic, Location};
+use crate::spec::additions::Link;
+use crate::standard::{Clause, catalog};
+use crate::suggest;
+
+struct Binder {
+    spec: Spec,
+    diagnostics: Vec<Diagnostic>,
+}
+
+/// Binds a parsed document. Always returns a `Spec` (possibly partial) and the findings.
+pub(super) fn bind(root: &Node) -> (Spec, Vec<Diagnostic>) {
+    let mut b = Binder {
+        spec: Spec {
+            clauses: BTreeMap::new(),
+            values: Vec::new(),
+            empty: Vec::new(),
+            additions: Default::default(),
+        },
+        diagnostics: Vec::new(),
+    };
+    match &root.value {
+        Value::Map(entries) => {
+            let mut rest = Vec::new();
+            for (key, node) in entries {
+                if key.name == ADDITIONAL_KEY {
+                    let (adds, diags) = additions::read(node);
+                    b.spec.additions = adds;
+                    b.diagnostics.extend(diags);
+                } else {
+                    rest.push((key.clone(), node.clone()));
+                }
+            }
+            b.mapping(layout(), &rest, "", root.location, true, Scope::default(), true);
+        }
+        other => b.diagnostics.push(
+            Diagnostic::error(
+                "schema/not-a-mapping",
+                format!(
+                    "a specification is a mapping of sections (document, gyro, requirements, tests, …), found {}",
+                    other.kind_name()
+                ),
+            )
+            .at_location(root.location),
+        ),
+    }
+    (b.spec, b.diagnostics)
+}
+
+/// What a node inherits from the clause nodes above it.
+#[derive(Clone, Default)]
+struct Scope {
+    not_applicable: bool,
+    classes: Vec<(String, Location)>,
+}
+
+fn join(prefix: &str, key: &str) -> String {
+    if prefix.is_empty() {
+        key.to_owned()
+    } else {
+        format!("{prefix}.{key}")
+    }
+}
+
+impl Binder {
+    /// Walks a mapping at a layout node. `present` says whether the mapping exists in the document
+    /// (false when recording the empty blanks below a missing structural node).
+    #[allow(clippy::too_many_arguments)]
+    fn mapping(
+        &mut self,
+        layout: &LayoutNode,
+        entries: &[(Key, Node)],
+        path: &str,
+        location: Location,
+        present: bool,
+        scope: Scope,
+        top: bool,
+    ) {
+        let clause = layout.clause();
+        let mut seen: Vec<&str> = Vec::new();
+        for (key, node) in entries {
+            let name = key.name.as_str();
+            if seen.contains(&name) {
+                continue;
+            }
+            seen.push(name);
+            if clause.is_some() && RESERVED_KEYS.contains(&name) {
+                continue;
+            }
+            match layout.child(name) {
+                Some(child) => {
+                    self.node(child, key, node, &join(path, name), scope.clone());
+                }
+                None => self.unknown_key(layout, key, path, clause, top),
+            }
+        }
+        if !present || scope.not_applicable {
+            return;
+        }
+        for (name, child) in &layout.children {
+            if seen.contains(&name.as_str()) {
+                continue;
+            }
+            self.record_missing(child, &join(path, name), location);
+        }
+    }
+
+    fn unknown_key(
+        &mut self,
+        layout: &LayoutNode,
+        key: &Key,
+        path: &str,
+        clause: Option<&'static Clause>,
+        top: bool,
+    ) {
+        let mut names: Vec<&str> = layout.children.iter().map(|(k, _)| k.as_str()).collect();
+        if clause.is_some() {
+            names.extend(RESERVED_KEYS);
+        }
+        if top {
+            names.push(ADDITIONAL_KEY);
+        }
+        let hint = suggest::closest(&key.name, names.iter().copied())
+            .map(|s| format!("; did you mean `{s}`?"))
+            .unwrap_or_default();
+        let place = match clause {
+            Some(c) => format!("clause {} {}", c.id, c.title),
+            None if path.is_empty() => "the top level of a specification".to_owned(),
+            None => format!("`{path}`"),
+        };
+        let mut d = Diagnostic::error(
+            "schema/unknown-key",
+            format!("`{}` is not a key of {place}{hint}", key.name),
+        )
+        .at(join(path, &key.name), key.location);
+        if let Some(c) = clause {
+            d = d.clauses([c.id.clone()]);
+        }
+        self.diagnostics.push(d);
+    }
+
+    /// A missing child: its blanks are empty, unless it is (or holds only) clauses, which are simply
+    /// not included.
+    fn record_missing(&mut self, layout: &LayoutNode, path: &str, location: Location) {
+        match layout.slot {
+            Slot::Clause(_) => {}
+            Slot::Blank(clause, blank) => {
+                if !fill::is_computed(clause, blank) {
+                    self.spec.empty.push(EmptyBlank {
+                        clause,
+                        blank,
+                        path: path.to_owned(),
+                        location,
+                    });
+                }
+            }
+            Slot::Structural => {
+                for (name, child) in &layout.children {
+                    self.record_missing(child, &join(path, name), location);
+                }
+                if let Some(item) = &layout.item {
+                    self.record_missing(item, &join(path, "0"), location);
+                }
+            }
+        }
+    }
+
+    fn node(&mut self, layout: &LayoutNode, key: &Key, node: &Node, path: &str, scope: Scope) {
+        match layout.slot {
+            Slot::Blank(clause, blank) => {
+                if matches!(node.value, Value::Null) {
+                    if !scope.not_applicable && !fill::is_computed(clause, blank) {
+                        self.spec.empty.push(EmptyBlank {
+                            clause,
+                            blank,
+                            path: path.to_owned(),
+                            location: key.location,
+                        });
+                    }
+                    return;
+                }
+                let (value, problems) = fill::read(clause, blank, node);
+                for p in problems {
+                    self.diagnostics
+                        .push(fill::diagnostic(p, clause, path, node));
+                }
+                if let Some(value) = value {
+                    self.spec.values.push(Filled {
+                        clause,
+                        blank,
+                        path: path.to_owned(),
+                        location: node.location,
+                        value,
+                    });
+                }
+            }
+            Slot::Clause(clause) => {
+                let scope = self.clause_node(clause, key, node, path, scope);
+                self.container(layout, node, path, scope);
+            }
+            Slot::Structural => self.container(layout, node, path, scope),
+        }
+    }
+
+    /// A mapping or list below a clause or structural node.
+    fn container(&mut self, layout: &LayoutNode, node: &Node, path: &str, scope: Scope) {
+        match (&node.value, &layout.item) {
+            (Value::Map(entries), None) => {
+                self.mapping(layout, entries, path, node.location, true, scope, false);
+            }
+            (Value::Null, None) => {
+                self.mapping(layout, &[], path, node.location, true, scope, false);
+            }
+            (Value::Seq(items), Some(item)) => {
+                for (i, it) in items.iter().enumerate() {
+                    let key = Key {
+                        name: i.to_string(),
+                        location: it.location,
+                    };
+                    self.node(item, &key, it, &join(path, &i.to_string()), scope.clone());
+                }
+                if items.is_empty() && !scope.not_applicable {
+                    self.record_missing(item, &join(path, "0"), node.location);
+                }
+            }
+            (Value::Null, Some(item)) => {
+                if !scope.not_applicable {
+                    self.record_missing(item, &join(path, "0"), node.location);
+                }
+            }
+            (other, _) => {
+                let expected = if layout.item.is_some() {
+                    "a list"
+                } else {
+                    "a mapping"
+                };
+                let mut d = Diagnostic::error(
+                    "schema/wrong-type",
+                    format!("`{path}` must be {expected}, found {}", other.kind_name()),
+                )
+                .at(path, node.location);
+                if let Some(c) = super::layout::clause_at(path) {
+                    d = d.clauses([c.id.clone()]);
+                }
+                self.diagnostics.push(d);
+            }
+        }
+    }
+
+    /// Records a present clause node and reads its reserved keys.
+    fn clause_node(
+        &mut self,
+        clause: &'static Clause,
+        key: &Key,
+        node: &Node,
+        path: &str,
+        mut scope: Scope,
+    ) -> Scope {
+        let mut applicable = !scope.not_applicable;
+        let mut reason = None;
+        let mut verifies = Vec::new();
+        let mut classes_here = None;
+        if let Value::Map(entries) = &node.value {
+            for (k, v) in entries {
+                let kpath = join(path, &k.name);
+                match k.name.as_str() {
+                    "applicable" => match v.value {
+                        Value::Bool(b) => applicable &= b,
+                        _ => self.diagnostics.push(
+                            Diagnostic::error(
+                                "schema/wrong-type",
+                                format!(
+                                    "`applicable` of {} must be true or false, found {}",
+                                    clause.id,
+                                    v.value.kind_name()
+                                ),
+                            )
+                            .clauses([clause.id.clone()])
+                            .at(kpath, v.location),
+                        ),
+                    },
+                    "reason" | "remarks" => match &v.value {
+                        Value::String(s) if k.name == "reason" => reason = Some(s.clone()),
+                        Value::String(_) => {}
+                        other => self.diagnostics.push(
+                            Diagnostic::error(
+                                "schema/wrong-type",
+                                format!(
+                                    "`{}` of {} must be text, found {}",
+                                    k.name,
+                                    clause.id,
+                                    other.kind_name()
+                                ),
+                            )
+                            .clauses([clause.id.clone()])
+                            .at(kpath, v.location),
+                        ),
+                    },
+                    "classes" => classes_here = Some(self.classes(clause, v, &kpath)),
+                    "verifies" => verifies = self.links(clause, v, &kpath),
+                    _ => {}
+                }
+            }
+        }
+        let is_test = is_test(clause);
+        if !is_test {
+            for (k, v) in map_entries(node) {
+                if k.name == "classes" || k.name == "verifies" {
+                    self.diagnostics.push(
+                        Diagnostic::error(
+                            "schema/unknown-key",
+                            format!(
+                                "`{}` belongs on test nodes (under `tests`); {} {} is not a test",
+                                k.name, clause.id, clause.title
+                            ),
+                        )
+                        .clauses([clause.id.clone()])
+                        .at(join(path, &k.name), v.location),
+                    );
+                }
+            }
+        }
+        if !applicable && !scope.not_applicable && reason.is_none() {
+            self.diagnostics.push(
+                Diagnostic::error(
+                    "schema/not-applicable-without-reason",
+                    format!(
+                        "{} {} is marked not applicable; give the `reason` that the rendered specification will state",
+                        clause.id, clause.title
+                    ),
+                )
+                .clauses([clause.id.clone()])
+                .at(path, key.location),
+            );
+        }
+        if let Some(classes) = classes_here {
+            scope.classes = classes;
+        }
+        scope.not_applicable = !applicable;
+        self.spec
+            .clauses
+            .entry(clause.id.clone())
+            .or_insert_with(|| ClauseNode {
+                clause,
+                path: path.to_owned(),
+                location: key.location,
+                applicable,
+                reason,
+                classes: if is_test {
+                    scope.classes.clone()
+                } else {
+                    Vec::new()
+                },
+                verifies,
+            });
+        scope
+    }
+
+    fn classes(&mut self, clause: &Clause, v: &Node, path: &str) -> Vec<(String, Location)> {
+        let ids: Vec<&str> = catalog()
+            .test_classes
+            .iter()
+            .map(|c| c.id.as_str())
+            .collect();
+        let mut out = Vec::new();
+        let items: Vec<&Node> = match &v.value {
+            Value::Seq(items) => items.iter().collect(),
+            Value::String(_) => vec![v],
+            other => {
+                self.diagnostics.push(
+                    Diagnostic::error(
+                        "schema/wrong-type",
+                        format!(
+                            "`classes` of {} is a list of test classes ({}), found {}",
+                            clause.id,
+                            ids.join(", "),
+                            other.kind_name()
+                        ),
+                    )
+                    .clauses([clause.id.clone(), "6.1".to_owned()])
+                    .at(path, v.location),
+                );
+                return out;
+            }
+        };
+        for it in items {
+            match it.value.scalar_text() {
+                Some(t) if ids.contains(&t) => out.push((t.to_owned(), it.location)),
+                found => {
+                    let found = found.unwrap_or("a non-text value");
+                    let hint = suggest::closest(found, ids.iter().copied())
+                        .map(|s| format!("; did you mean `{s}`?"))
+                        .unwrap_or_default();
+                    self.diagnostics.push(
+                        Diagnostic::error(
+                            "schema/bad-choice",
+                            format!(
+                                "test class \"{found}\" of {} is not one of 6.1's classes ({}){hint}",
+                                clause.id,
+                                ids.join(", ")
+                            ),
+                        )
+                        .clauses([clause.id.clone(), "6.1".to_owned()])
+                        .at(path, it.location),
+                    );
+                }
+            }
+        }
+        out
+    }
+
+    fn links(&mut self, clause: &Clause, v: &Node, path: &str) -> Vec<Link> {
+        let (links, diags) = additions::links(v, path, &clause.id);
+        self.diagnostics.extend(diags);
+        links
+    }
+}
+
+/// Whether a clause is a test (a 6.6 test method, whose node lives under `tests`).
+pub fn is_test(clause: &Clause) -> bool {
+    clause.procedure.is_some()
+        || clause
+            .path
+            .as_deref()
+            .is_some_and(|p| p.starts_with("tests."))
+}
+
+fn map_entries(node: &Node) -> &[(Key, Node)] {
+    match &node.value {
+        Value::Map(e) => e,
+        _ => &[],
+    }
+}

@@ -1,0 +1,199 @@
+//! Reading a specification's bytes into a located YAML tree, within explicit budgets.
+//!
+//! serde-saphyr is the parser because its values keep their source positions through
+//! deserialization (serde_yaml, besides being unmaintained, loses them), and because it counts
+//! budgets (depth, nodes, aliases) while it parses, so a hostile file is refused by counting, not by
+//! a timer.
+
+use serde_saphyr::{Budget, DuplicateKeyPolicy, Options};
+
+use super::node::{Node, Value, location_of};
+use crate::diagnostic::{Diagnostic, Location};
+
+/// The limits the loader enforces. Each is a count, so the same file is always accepted or refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// Largest file accepted, in bytes.
+    pub max_bytes: usize,
+    /// Deepest nesting of mappings and lists.
+    pub max_depth: usize,
+    /// Most YAML nodes in one document (alias expansions included).
+    pub max_nodes: usize,
+    /// Most alias references (`*name`).
+    pub max_aliases: usize,
+}
+
+impl Default for Limits {
+    /// Generous for any real specification (the largest example is a few hundred lines) and far
+    /// below what could exhaust this machine.
+    fn default() -> Limits {
+        Limits {
+            max_bytes: 4 * 1024 * 1024,
+            max_depth: 64,
+            max_nodes: 200_000,
+            max_aliases: 1_000,
+        }
+    }
+}
+
+/// Decodes and parses a file's bytes. Returns the root node, or the diagnostics that prevented it.
+pub fn parse(bytes: &[u8], limits: Limits) -> Result<(String, Node), Box<Diagnostic>> {
+    if bytes.len() > limits.max_bytes {
+        return Err(Box::new(Diagnostic::error(
+            "yaml/too-large",
+            format!(
+                "the file has {} bytes; the loader accepts at most {} bytes (a specification is far smaller)",
+                bytes.len(),
+                limits.max_bytes
+            ),
+        )
+        .at_location(Location {
+            line: 1,
+            column: 1,
+            byte_start: 0,
+            byte_len: 1,
+        })));
+    }
+    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
+        return Err(Box::new(
+            Diagnostic::error(
+                "yaml/not-utf8",
+                "the file is UTF-16 (it starts with a UTF-16 byte-order mark); save it as UTF-8",
+            )
+            .at_location(start()),
+        ));
+    }
+    let text = match std::str::from_utf8(bytes) {
+        Ok(t) => t.to_owned(),
+        Err(e) => {
+            let good = &bytes[..e.valid_up_to()];
+            let good = std::str::from_utf8(good).unwrap_or_default();
+            let line = good.matches('\n').count() + 1;
+            let column = good.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+            return Err(Box::new(Diagnostic::error(
+                "yaml/not-utf8",
+                format!(
+                    "the file is not valid UTF-8 (byte {} cannot start or continue a character)",
+                    e.valid_up_to()
+                ),
+            )
+            .at_location(Location {
+                line,
+                column,
+                byte_start: e.valid_up_to(),
+                byte_len: 1,
+            })));
+        }
+    };
+    let node = parse_text(&text, limits)?;
+    Ok((text, node))
+}
+
+fn start() -> Location {
+    Location {
+        line: 1,
+        column: 1,
+        byte_start: 0,
+        byte_len: 1,
+    }
+}
+
+fn options(limits: Limits) -> Options {
+    let mut budget = Budget::default();
+    budget.max_depth = limits.max_depth;
+    budget.max_nodes = limits.max_nodes;
+    budget.max_aliases = limits.max_aliases;
+    budget.max_anchors = limits.max_aliases;
+    budget.max_documents = 1;
+    budget.max_total_scalar_bytes = limits.max_bytes;
+    let mut options = Options::default();
+    options.budget = Some(budget);
+    options.duplicate_keys = DuplicateKeyPolicy::Error;
+    options.strict_booleans = true;
+    options.alias_limits.max_total_replayed_events = limits.max_nodes;
+    options
+}
+
+fn parse_text(text: &str, limits: Limits) -> Result<Node, Box<Diagnostic>> {
+    if text.trim().is_empty() || only_comments(text) {
+        return Err(Box::new(Diagnostic::error(
+            "yaml/empty-document",
+            "the file holds no YAML document; a specification is a mapping with sections such as `document` and `requirements`",
+        )
+        .at_location(start())));
+    }
+    let mut node: Node =
+        serde_saphyr::from_str_with_options(text, options(limits)).map_err(|e| yaml_error(&e))?;
+    restore_number_text(&mut node, text);
+    Ok(node)
+}
+
+fn only_comments(text: &str) -> bool {
+    text.lines().all(|l| {
+        let l = l.trim();
+        l.is_empty() || l.starts_with('#') || l == "---" || l == "..."
+    })
+}
+
+/// Numbers keep the writer's digits: serde hands over an f64, the source keeps the text.
+fn restore_number_text(node: &mut Node, text: &str) {
+    match &mut node.value {
+        Value::Number(_, t) => {
+            let loc = node.location;
+            if let Some(src) = text.get(loc.byte_start..loc.byte_start + loc.byte_len) {
+                let src = src.trim();
+                if !src.is_empty() && !src.contains(['\n', '#', '*', '&']) {
+                    *t = src.to_owned();
+                }
+            }
+        }
+        Value::Seq(items) => items.iter_mut().for_each(|n| restore_number_text(n, text)),
+        Value::Map(entries) => entries
+            .iter_mut()
+            .for_each(|(_, n)| restore_number_text(n, text)),
+        _ => {}
+    }
+}
+
+fn yaml_error(e: &serde_saphyr::Error) -> Box<Diagnostic> {
+    let location = e
+        .location()
+        .map(|l| location_of(&l))
+        .filter(|l| l.line > 0)
+        .unwrap_or_else(start);
+    let message = first_line(&e.to_string());
+    let code = match e {
+        serde_saphyr::Error::Budget { .. }
+        | serde_saphyr::Error::AliasReplayLimitExceeded { .. }
+        | serde_saphyr::Error::AliasExpansionLimitExceeded { .. }
+        | serde_saphyr::Error::AliasReplayStackDepthExceeded { .. } => "yaml/budget",
+        serde_saphyr::Error::DuplicateMappingKey { .. } => "yaml/duplicate-key",
+        serde_saphyr::Error::MultipleDocuments { .. } => "yaml/multiple-documents",
+        // Some errors arrive wrapped (with a snippet or a path); their text still names the cause.
+        _ if message.contains("limit exceeded") || message.contains("budget") => "yaml/budget",
+        _ if message.contains("duplicate mapping key") => "yaml/duplicate-key",
+        _ => "yaml/syntax",
+    };
+    Box::new(Diagnostic::error(code, message).at_location(location))
+}
+
+/// serde-saphyr's messages carry their own "error: line x column y:" prefix, a snippet and hints
+/// about its options; our renderer prints the location, so keep only the cause.
+fn first_line(s: &str) -> String {
+    let mut line = s.lines().next().unwrap_or(s).trim();
+    if let Some(rest) = line.strip_prefix("error: ") {
+        line = rest;
+    }
+    if line.starts_with("line ")
+        && let Some(i) = line.find(": ")
+    {
+        line = &line[i + 2..];
+    }
+    if let Some(i) = line.find(" at line ") {
+        line = &line[..i];
+    }
+    if let Some(i) = line.find(", set DuplicateKeyPolicy") {
+        line = &line[..i];
+    }
+    line.to_owned()
+}

@@ -1,0 +1,165 @@
+//! The writer's specification: a YAML document bound to the catalog of IEEE 1431-2004.
+//!
+//! The document's shape is the catalog's (see `layout`): every clause the writer includes is a node,
+//! every blank a value of its kind. Binding keeps each value's location, so every later finding
+//! points at a line and column.
+
+mod additions;
+mod bind;
+mod fill;
+pub mod layout;
+mod load;
+pub mod node;
+
+use std::collections::BTreeMap;
+
+pub use additions::{AddedRequirement, AddedTest, Additions, AdditionsSchema, Link};
+pub use bind::is_test as is_test_clause;
+pub use fill::{BlankValue, is_computed};
+pub use load::Limits;
+
+use crate::diagnostic::{Diagnostic, Location};
+use crate::quantity::Quantity;
+use crate::standard::{Blank, Clause};
+
+/// The file a specification came from, kept for printing source snippets.
+#[derive(Clone, Debug)]
+pub struct SourceFile {
+    /// The path as the user gave it.
+    pub path: String,
+    /// The decoded text.
+    pub text: String,
+}
+
+/// A specification bound to the catalog.
+#[derive(Debug)]
+pub struct Spec {
+    /// Every clause node present, by clause id (the first node when a clause's node repeats in a
+    /// list), in catalog order of ids.
+    pub clauses: BTreeMap<String, ClauseNode>,
+    /// Every blank the writer filled, in document order.
+    pub values: Vec<Filled>,
+    /// Blanks of included clauses that are still empty (a draft may have them; a release may not).
+    pub empty: Vec<EmptyBlank>,
+    /// The writer-added requirements and tests.
+    pub additions: Additions,
+}
+
+/// A clause node that is present in the document.
+#[derive(Debug)]
+pub struct ClauseNode {
+    /// The clause.
+    pub clause: &'static Clause,
+    /// Its concrete YAML path.
+    pub path: String,
+    /// Where its key is.
+    pub location: Location,
+    /// False when the writer marked it (or a parent) `applicable: false`.
+    pub applicable: bool,
+    /// The writer's reason for not applying it.
+    pub reason: Option<String>,
+    /// Test classes the writer gave on this node (tests only), with their locations.
+    pub classes: Vec<(String, Location)>,
+    /// Extra requirements this test verifies (`verifies:` on a standard test node).
+    pub verifies: Vec<Link>,
+}
+
+/// A filled blank.
+#[derive(Debug)]
+pub struct Filled {
+    /// The clause the blank belongs to.
+    pub clause: &'static Clause,
+    /// The blank.
+    pub blank: &'static Blank,
+    /// Its concrete path (list indices filled in).
+    pub path: String,
+    /// Where the value is.
+    pub location: Location,
+    /// The value.
+    pub value: BlankValue,
+}
+
+/// A blank of an included clause that has no value.
+#[derive(Debug)]
+pub struct EmptyBlank {
+    /// The clause the blank belongs to.
+    pub clause: &'static Clause,
+    /// The blank.
+    pub blank: &'static Blank,
+    /// Its concrete path.
+    pub path: String,
+    /// Where the value belongs: the key when it is written empty, else the enclosing node.
+    pub location: Location,
+}
+
+/// The result of loading: the bound document, if the file could be parsed, and every finding.
+#[derive(Debug)]
+pub struct Loaded {
+    /// The source, if it could be read as text.
+    pub source: Option<SourceFile>,
+    /// The document, if it parsed as YAML.
+    pub spec: Option<Spec>,
+    /// Every finding of loading and binding.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Loads a specification from its bytes. Never fails: problems are diagnostics.
+pub fn load(path: &str, bytes: &[u8], limits: Limits) -> Loaded {
+    match load::parse(bytes, limits) {
+        Err(d) => Loaded {
+            source: std::str::from_utf8(bytes).ok().map(|t| SourceFile {
+                path: path.to_owned(),
+                text: t.to_owned(),
+            }),
+            spec: None,
+            diagnostics: vec![*d],
+        },
+        Ok((text, root)) => {
+            let (spec, diagnostics) = bind::bind(&root);
+            Loaded {
+                source: Some(SourceFile {
+                    path: path.to_owned(),
+                    text,
+                }),
+                spec: Some(spec),
+                diagnostics,
+            }
+        }
+    }
+}
+
+impl Spec {
+    /// The filled value at a concrete path.
+    pub fn value_at(&self, path: &str) -> Option<&Filled> {
+        self.values.iter().find(|f| f.path == path)
+    }
+
+    /// Every filled value of a clause's blank (several where it sits in a list), by blank name.
+    pub fn values_of<'a>(
+        &'a self,
+        clause: &'a str,
+        blank: &'a str,
+    ) -> impl Iterator<Item = &'a Filled> + 'a {
+        self.values
+            .iter()
+            .filter(move |f| f.clause.id == clause && f.blank.name == blank)
+    }
+
+    /// The first quantity filled for a clause's blank.
+    pub fn quantity(&self, clause: &str, blank: &str) -> Option<&Quantity> {
+        self.values
+            .iter()
+            .filter(|f| f.clause.id == clause && f.blank.name == blank)
+            .find_map(|f| f.value.as_quantity())
+    }
+
+    /// Whether a clause is present and applicable.
+    pub fn includes(&self, clause: &str) -> bool {
+        self.clauses.get(clause).is_some_and(|c| c.applicable)
+    }
+
+    /// The text of a choice or text blank at a concrete path ("gyro.mode").
+    pub fn text_at(&self, path: &str) -> Option<&str> {
+        self.value_at(path).and_then(|f| f.value.as_text())
+    }
+}

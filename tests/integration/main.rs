@@ -1,0 +1,6 @@
+//! All integration tests in one binary (one link instead of many).
+
+mod common;
+mod new_template;
+mod schema;
+mod spec_check;
