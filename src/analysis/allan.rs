@@ -224,40 +224,76 @@ struct Centred<'a, T> {
 impl<'a, T: Sample> Centred<'a, T> {
     fn new(rate: &'a [T]) -> Self {
         let first = rate[0].to_f64();
-        let offset =
-            super::compensated::sum(rate.iter().map(|v| v.to_f64() - first)) / rate.len() as f64;
-        let mut record = Centred {
+        // any constant centres the record; the mean keeps the local sums small, and plain block sums
+        // are accurate enough for it
+        let raw_block_sums: Vec<f64> = rate
+            .chunks(BLOCK)
+            .map(|c| sum4(c.iter().map(|v| v.to_f64() - first)))
+            .collect();
+        let offset = super::compensated::sum(raw_block_sums.iter().copied()) / rate.len() as f64;
+        let mut checkpoints = Vec::with_capacity(raw_block_sums.len() + 1);
+        let mut acc = CompensatedSum::default();
+        checkpoints.push((0.0, 0.0));
+        for (b, s) in raw_block_sums.iter().enumerate() {
+            let len = BLOCK.min(rate.len() - b * BLOCK) as f64;
+            acc.add(*s);
+            acc.add(-offset * len);
+            checkpoints.push(acc.pair());
+        }
+        Centred {
             rate,
             first,
             offset,
-            checkpoints: Vec::with_capacity(rate.len() / BLOCK + 2),
-        };
-        let mut acc = CompensatedSum::default();
-        record.checkpoints.push((0.0, 0.0));
-        for (b, chunk) in rate.chunks(BLOCK).enumerate() {
-            let base = b * BLOCK;
-            for i in 0..chunk.len() {
-                acc.add(record.y(base + i));
-            }
-            record.checkpoints.push(acc.pair());
+            checkpoints,
         }
-        record
-    }
-
-    #[inline]
-    fn y(&self, i: usize) -> f64 {
-        (self.rate[i].to_f64() - self.first) - self.offset
     }
 
     /// Fills `out[j] = Σ_{i=start}^{start+j−1} y_i` for j = 0…len (so `out.len() == len + 1`).
     fn local_sums(&self, start: usize, len: usize, out: &mut Vec<f64>) {
         out.clear();
-        out.reserve(len + 1);
+        out.resize(len + 1, 0.0);
+        let (first, offset) = (self.first, self.offset);
         let mut s = 0.0;
-        out.push(s);
-        for i in start..start + len {
-            s += self.y(i);
-            out.push(s);
+        for (o, v) in out[1..].iter_mut().zip(&self.rate[start..start + len]) {
+            s += (v.to_f64() - first) - offset;
+            *o = s;
+        }
+    }
+
+    /// Two [`Self::local_sums`] in one loop, so the two dependency chains overlap.
+    fn local_sums_pair(
+        &self,
+        (start1, len1, out1): (usize, usize, &mut Vec<f64>),
+        (start2, len2, out2): (usize, usize, &mut Vec<f64>),
+    ) {
+        let common = len1.min(len2);
+        out1.clear();
+        out1.resize(len1 + 1, 0.0);
+        out2.clear();
+        out2.resize(len2 + 1, 0.0);
+        let (first, offset) = (self.first, self.offset);
+        let y = |v: &T| (v.to_f64() - first) - offset;
+        let (mut a, mut b) = (0.0, 0.0);
+        let x1 = &self.rate[start1..start1 + len1];
+        let x2 = &self.rate[start2..start2 + len2];
+        for (((o1, o2), v1), v2) in out1[1..=common]
+            .iter_mut()
+            .zip(&mut out2[1..=common])
+            .zip(&x1[..common])
+            .zip(&x2[..common])
+        {
+            a += y(v1);
+            b += y(v2);
+            *o1 = a;
+            *o2 = b;
+        }
+        for (o, v) in out1[common + 1..].iter_mut().zip(&x1[common..]) {
+            a += y(v);
+            *o = a;
+        }
+        for (o, v) in out2[common + 1..].iter_mut().zip(&x2[common..]) {
+            b += y(v);
+            *o = b;
         }
     }
 
@@ -292,66 +328,77 @@ impl<'a, T: Sample> Centred<'a, T> {
             .copied()
             .filter(|&n| 2 * n <= SMALL_SPAN && count(n) > 0)
             .max();
+        // the local sums from k0 serve every cluster: the whole buffer for the small ones, its first
+        // BLOCK + 1 entries as the window at k0 of the large ones
+        let reach = small_max.map_or(0, |n| 2 * n);
         let mut q = Vec::new();
-        if let Some(nmax) = small_max {
-            let len = (BLOCK - 1 + 2 * nmax).min(m - k0);
-            self.local_sums(k0, len, &mut q);
-        }
-        let mut w = [Vec::new(), Vec::new(), Vec::new()];
+        self.local_sums(k0, (BLOCK - 1 + reach).min(m - k0), &mut q);
+        let (mut w1, mut w2) = (Vec::new(), Vec::new());
         for (slot, &n) in out.iter_mut().zip(ns) {
             let c = count(n);
             if c == 0 {
                 continue;
             }
             *slot = if 2 * n <= SMALL_SPAN {
-                sum_sq(c, |j| (q[j + 2 * n] - q[j + n]) - (q[j + n] - q[j]))
+                sum_sq(&q[..c], &q[n..n + c], &q[2 * n..2 * n + c], 0.0)
             } else {
-                // three windows starting at k0, k0+n, k0+2n, each rebuilt from its own checkpoint:
-                // P(s+j) = C(s/BLOCK) + w(s mod BLOCK + j)
-                let mut base = [0usize; 3];
-                let mut cp = [(0.0, 0.0); 3];
-                for t in 0..3 {
-                    let s = k0 + t * n;
-                    let cb = s / BLOCK;
-                    base[t] = s % BLOCK;
-                    cp[t] = self.checkpoints[cb];
-                    self.local_sums(cb * BLOCK, base[t] + c - 1, &mut w[t]);
-                }
+                // windows at k0 + n and k0 + 2n rebuilt from their own checkpoints:
+                // P(s + j) = C(s / BLOCK) + w(s mod BLOCK + j)
+                let (s1, s2) = (k0 + n, k0 + 2 * n);
+                let (b1, b2) = (s1 % BLOCK, s2 % BLOCK);
+                self.local_sums_pair(
+                    (s1 - b1, b1 + c - 1, &mut w1),
+                    (s2 - b2, b2 + c - 1, &mut w2),
+                );
+                let cp = [
+                    self.checkpoints[s2 / BLOCK],
+                    self.checkpoints[s1 / BLOCK],
+                    self.checkpoints[b],
+                ];
                 // C2 − 2C1 + C0 in double-double
                 let mut cc = CompensatedSum::default();
-                for (v, f) in [(cp[2], 1.0), (cp[1], -2.0), (cp[0], 1.0)] {
+                for (v, f) in cp.iter().zip([1.0, -2.0, 1.0]) {
                     cc.add(f * v.0);
                     cc.add(f * v.1);
                 }
-                let c_comb = cc.value();
-                let (w0, w1, w2) = (&w[0][base[0]..], &w[1][base[1]..], &w[2][base[2]..]);
-                sum_sq(c, |j| c_comb + ((w2[j] - w1[j]) - (w1[j] - w0[j])))
+                sum_sq(&q[..c], &w1[b1..b1 + c], &w2[b2..b2 + c], cc.value())
             };
         }
         out
     }
 }
 
-/// Σ_{j<count} d(j)², with four accumulators (vectorizable, and pairwise-like accuracy for a block).
+/// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², four accumulators in a fixed order (vectorizable,
+/// deterministic).
 #[inline]
-fn sum_sq(count: usize, d: impl Fn(usize) -> f64) -> f64 {
+fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
     let mut acc = [0.0f64; 4];
-    let full = count / 4 * 4;
-    let mut j = 0;
-    while j < full {
-        for (l, a) in acc.iter_mut().enumerate() {
-            let v = d(j + l);
-            *a = v.mul_add(v, *a);
+    let c0 = w0.chunks_exact(4);
+    let c1 = w1.chunks_exact(4);
+    let c2 = w2.chunks_exact(4);
+    let (r0, r1, r2) = (c0.remainder(), c1.remainder(), c2.remainder());
+    for ((a, b), c) in c0.zip(c1).zip(c2) {
+        for l in 0..4 {
+            let d = k + ((c[l] - b[l]) - (b[l] - a[l]));
+            acc[l] += d * d;
         }
-        j += 4;
     }
-    for jj in full..count {
-        let v = d(jj);
-        acc[0] = v.mul_add(v, acc[0]);
+    for ((a, b), c) in r0.iter().zip(r1).zip(r2) {
+        let d = k + ((c - b) - (b - a));
+        acc[0] += d * d;
     }
     let (s01, e01) = two_sum(acc[0], acc[1]);
     let (s23, e23) = two_sum(acc[2], acc[3]);
     s01 + s23 + (e01 + e23)
+}
+
+/// A plain sum with four accumulators (vectorizable; error ~ε·√(len/4) relative).
+fn sum4(values: impl Iterator<Item = f64>) -> f64 {
+    let mut acc = [0.0f64; 4];
+    for (i, v) in values.enumerate() {
+        acc[i % 4] += v;
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
 
 #[cfg(test)]

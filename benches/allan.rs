@@ -1,0 +1,97 @@
+//! ADEV at octave τ (12.11.4.1.2 b)): time per call for 1e6 and 1e7 f64 samples and 1e8 f32 samples
+//! (400 MB instead of 800), and, printed beside it, the largest relative error against a double-double evaluation of the definition (streamed, so
+//! it needs no copy of the record).
+//!
+//! Run: `cargo bench --bench allan -- --warm-up-time 1 --measurement-time 3`
+//! One core: `RAYON_NUM_THREADS=1 cargo bench --bench allan -- ...`
+
+use std::hint::black_box;
+
+use criterion::measurement::WallTime;
+use criterion::{
+    BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
+};
+use cvgspec::analysis::Sample;
+use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+#[path = "../tests/analysis_support/mod.rs"]
+mod analysis_support;
+use analysis_support::Dd;
+
+/// White noise plus a random walk and a bias, so every τ has structure.
+fn record(m: usize) -> impl Iterator<Item = f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut walk = 0.0f64;
+    (0..m).map(move |_| {
+        let a: f64 = rng.random::<f64>() - 0.5;
+        walk += 1e-3 * (rng.random::<f64>() - 0.5);
+        10.0 + a + walk
+    })
+}
+
+/// σ²(τ) of the definition in double-double, streaming the window sums S_A, S_B.
+fn reference<T: Sample>(rate: &[T], n: usize) -> f64 {
+    let x = |i: usize| Dd::from(rate[i].to_f64());
+    let (mut a, mut b) = (Dd::ZERO, Dd::ZERO);
+    for i in 0..n {
+        a = a.add(x(i));
+        b = b.add(x(i + n));
+    }
+    let terms = rate.len() + 1 - 2 * n;
+    let mut sum = Dd::ZERO;
+    for k in 0..terms {
+        let d = b.sub(a);
+        sum = sum.add(d.mul(d));
+        if k + 1 < terms {
+            a = a.add(x(k + n)).sub(x(k));
+            b = b.add(x(k + 2 * n)).sub(x(k + n));
+        }
+    }
+    sum.div(Dd::from(2.0 * (n as f64) * (n as f64) * terms as f64))
+        .f64()
+}
+
+fn run<T: Sample>(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[T], label: &str) {
+    let m = rate.len();
+    let avar = overlapping_allan_variance(rate, 0.01, &TauSet::Octave).unwrap();
+    // the reference costs ~30 ns per sample per τ: every τ up to 1e7, three τ at 1e8
+    let checked: Vec<_> = if m <= 10_000_000 {
+        avar.points.iter().collect()
+    } else {
+        let l = avar.points.len();
+        vec![&avar.points[0], &avar.points[l / 2], &avar.points[l - 1]]
+    };
+    let max_err = checked
+        .iter()
+        .map(|p| {
+            let r = reference(rate, p.n);
+            ((p.avar - r) / r).abs()
+        })
+        .fold(0.0f64, f64::max);
+    println!(
+        "adev_octave {label}: {} tau, max relative error vs double-double {max_err:.2e} ({} tau checked)",
+        avar.points.len(),
+        checked.len()
+    );
+    group.throughput(Throughput::Elements(m as u64));
+    group.bench_with_input(BenchmarkId::from_parameter(label), rate, |bch, r| {
+        bch.iter(|| overlapping_allan_variance(black_box(r), 0.01, &TauSet::Octave).unwrap())
+    });
+}
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("adev_octave");
+    for m in [1_000_000usize, 10_000_000] {
+        let rate: Vec<f64> = record(m).collect();
+        run(&mut group, &rate, &format!("{m}_f64"));
+    }
+    group.sample_size(10);
+    let rate: Vec<f32> = record(100_000_000).map(|v| v as f32).collect();
+    run(&mut group, &rate, "100000000_f32");
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
