@@ -6,3 +6,4 @@
 pub mod analysis;
 pub mod cli;
 pub mod data;
+pub mod quantity;
