@@ -7,6 +7,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod analyze;
+
 /// Write, check and test Coriolis vibratory gyro specifications (IEEE Std 1431-2004).
 #[derive(Debug, Parser)]
 #[command(name = "cvgspec", version, about, propagate_version = true)]
@@ -16,7 +18,10 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {}
+enum Command {
+    /// Reduce gyro test data (12.9.4, 12.11.4, 12.12.4).
+    Analyze(analyze::AnalyzeArgs),
+}
 
 /// Exit code for findings in the input (a specification error, bad data).
 pub const EXIT_FINDINGS: u8 = 1;
@@ -33,5 +38,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Analyze(args) => analyze::run(args),
+    }
 }
