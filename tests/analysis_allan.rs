@@ -4,7 +4,9 @@
 mod analysis_support;
 
 use analysis_support::Dd;
-use cvgspec::analysis::allan::{AllanError, TauSet, max_cluster_size, overlapping_allan_variance};
+use cvgspec::analysis::allan::{
+    AllanError, BLOCK, TauSet, max_cluster_size, overlapping_allan_variance,
+};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -63,17 +65,19 @@ fn rel(a: f64, b: f64) -> f64 {
 /// window sums relative to their second difference (≈ 2.2e-16·√(BLOCK) at worst), far inside 1e-12.
 #[test]
 fn matches_double_double_definition_on_random_data() {
-    // 20 000 samples spans several blocks, so both the shared-window and the checkpoint paths run.
-    let rate = mixed(1, 20_000);
+    // 70 000 samples span several blocks, so both the shared-window path (2n ≤ BLOCK) and the
+    // checkpoint path (n = 16384, 32768) run.
+    const { assert!(BLOCK < 70_000 / 4) };
+    let rate = mixed(1, 70_000);
     let avar = overlapping_allan_variance(&rate, 1.0, &TauSet::Octave).unwrap();
-    assert_eq!(avar.points.len(), 14); // n = 1 … 8192 < 9999.5
+    assert_eq!(avar.points.len(), 16); // n = 1 … 32768 < 34999.5
     for p in &avar.points {
         let r = reference_avar(&rate, p.n);
         assert!(rel(p.avar, r) <= 1e-12, "n {}: {} vs {}", p.n, p.avar, r);
         assert_eq!(p.terms, rate.len() + 1 - 2 * p.n);
     }
     // cluster sizes that are not block multiples use offset windows
-    let taus = TauSet::Seconds(vec![3.0, 4097.0, 5000.0, 9998.0]);
+    let taus = TauSet::Seconds(vec![3.0, 8193.0, 16385.0, 20000.0, 34998.0]);
     let avar = overlapping_allan_variance(&rate, 1.0, &taus).unwrap();
     for p in &avar.points {
         let r = reference_avar(&rate, p.n);

@@ -16,8 +16,11 @@
 //! the input plus M / [`BLOCK`] checkpoints (no copy of the record), so 1e8 f32 samples need 400 MB.
 //!
 //! # Cost
-//! M operations per τ; blocks run in parallel with rayon, and their partial sums are added in block
-//! order, so the result is the same for any number of threads.
+//! M operations per τ. Clusters with 2n ≤ [`BLOCK`] share one rebuilt window per block (in cache);
+//! larger ones read two windows far away, shared between octave neighbours (k0 + 2n of one cluster is
+//! k0 + n of the next). Blocks run in parallel with rayon, each thread with its own scratch buffers,
+//! and their partial sums are added in block order, so the result is the same for any number of
+//! threads.
 
 use std::fmt;
 
@@ -27,10 +30,11 @@ use super::Sample;
 use super::compensated::{CompensatedSum, two_sum};
 
 /// Samples per block: the unit of work and the checkpoint spacing (a power of two, so octave cluster
-/// sizes of at least one block start their windows on checkpoints).
-pub const BLOCK: usize = 4096;
+/// sizes of at least one block start their windows on checkpoints; 128 KiB of f64 per window fits
+/// the L2 cache).
+pub const BLOCK: usize = 16384;
 /// Cluster sizes with 2n ≤ this share one rebuilt window per block.
-const SMALL_SPAN: usize = 2 * BLOCK;
+const SMALL_SPAN: usize = BLOCK;
 /// Cluster sizes evaluated per parallel pass (bounds the memory of per-block partial sums).
 const TAU_BATCH: usize = 64;
 
@@ -303,7 +307,9 @@ impl<'a, T: Sample> Centred<'a, T> {
         let blocks = m.div_ceil(BLOCK);
         let partials: Vec<Vec<f64>> = (0..blocks)
             .into_par_iter()
-            .map(|b| self.block_sums(b, ns))
+            .map_init(Scratch::default, |scratch, b| {
+                self.block_sums(b, ns, scratch)
+            })
             .collect();
         (0..ns.len())
             .map(|t| {
@@ -317,7 +323,8 @@ impl<'a, T: Sample> Centred<'a, T> {
     }
 
     /// The contributions of the second differences starting in block `b`.
-    fn block_sums(&self, b: usize, ns: &[usize]) -> Vec<f64> {
+    fn block_sums(&self, b: usize, ns: &[usize], scratch: &mut Scratch) -> Vec<f64> {
+        let Scratch { q, sums } = scratch;
         let m = self.rate.len();
         let k0 = b * BLOCK;
         let mut out = vec![0.0; ns.len()];
@@ -331,9 +338,43 @@ impl<'a, T: Sample> Centred<'a, T> {
         // the local sums from k0 serve every cluster: the whole buffer for the small ones, its first
         // BLOCK + 1 entries as the window at k0 of the large ones
         let reach = small_max.map_or(0, |n| 2 * n);
-        let mut q = Vec::new();
-        self.local_sums(k0, (BLOCK - 1 + reach).min(m - k0), &mut q);
-        let (mut w1, mut w2) = (Vec::new(), Vec::new());
+        self.local_sums(k0, (BLOCK - 1 + reach).min(m - k0), q);
+        // the large clusters' windows at k0 + n and k0 + 2n, each rebuilt once from its checkpoint
+        // (octave clusters share them: k0 + 2n of one is k0 + n of the next)
+        let mut wanted: Vec<(usize, usize)> = Vec::new();
+        for &n in ns {
+            let c = count(n);
+            if 2 * n > SMALL_SPAN && c > 0 {
+                for s in [k0 + n, k0 + 2 * n] {
+                    wanted.push((s / BLOCK, s % BLOCK + c - 1));
+                }
+            }
+        }
+        wanted.sort_unstable();
+        let mut windows: Vec<(usize, usize)> = Vec::with_capacity(wanted.len());
+        for (cb, len) in wanted {
+            match windows.last_mut() {
+                Some(last) if last.0 == cb => last.1 = last.1.max(len),
+                _ => windows.push((cb, len)),
+            }
+        }
+        if sums.len() < windows.len() {
+            sums.resize_with(windows.len(), Vec::new);
+        }
+        for (pair, out_pair) in windows.chunks(2).zip(sums.chunks_mut(2)) {
+            match (pair, out_pair) {
+                ([(c1, l1), (c2, l2)], [o1, o2]) => {
+                    self.local_sums_pair((c1 * BLOCK, *l1, o1), (c2 * BLOCK, *l2, o2))
+                }
+                ([(c1, l1)], [o1]) => self.local_sums(c1 * BLOCK, *l1, o1),
+                _ => {}
+            }
+        }
+        let window = |s: usize| {
+            let cb = s / BLOCK;
+            let i = windows.partition_point(|w| w.0 < cb);
+            (&sums[i][s % BLOCK..], self.checkpoints[cb])
+        };
         for (slot, &n) in out.iter_mut().zip(ns) {
             let c = count(n);
             if c == 0 {
@@ -342,30 +383,27 @@ impl<'a, T: Sample> Centred<'a, T> {
             *slot = if 2 * n <= SMALL_SPAN {
                 sum_sq(&q[..c], &q[n..n + c], &q[2 * n..2 * n + c], 0.0)
             } else {
-                // windows at k0 + n and k0 + 2n rebuilt from their own checkpoints:
                 // P(s + j) = C(s / BLOCK) + w(s mod BLOCK + j)
-                let (s1, s2) = (k0 + n, k0 + 2 * n);
-                let (b1, b2) = (s1 % BLOCK, s2 % BLOCK);
-                self.local_sums_pair(
-                    (s1 - b1, b1 + c - 1, &mut w1),
-                    (s2 - b2, b2 + c - 1, &mut w2),
-                );
-                let cp = [
-                    self.checkpoints[s2 / BLOCK],
-                    self.checkpoints[s1 / BLOCK],
-                    self.checkpoints[b],
-                ];
+                let (w1, c1) = window(k0 + n);
+                let (w2, c2) = window(k0 + 2 * n);
                 // C2 − 2C1 + C0 in double-double
                 let mut cc = CompensatedSum::default();
-                for (v, f) in cp.iter().zip([1.0, -2.0, 1.0]) {
+                for (v, f) in [c2, c1, self.checkpoints[b]].iter().zip([1.0, -2.0, 1.0]) {
                     cc.add(f * v.0);
                     cc.add(f * v.1);
                 }
-                sum_sq(&q[..c], &w1[b1..b1 + c], &w2[b2..b2 + c], cc.value())
+                sum_sq(&q[..c], &w1[..c], &w2[..c], cc.value())
             };
         }
         out
     }
+}
+
+/// Per-thread buffers of local sums, reused from block to block (no allocation in the hot loop).
+#[derive(Default)]
+struct Scratch {
+    q: Vec<f64>,
+    sums: Vec<Vec<f64>>,
 }
 
 /// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², four accumulators in a fixed order (vectorizable,
