@@ -83,11 +83,12 @@ fn run<T: Sample>(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[T], label: &
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("adev_octave");
+    // ten samples per size: the machine is shared, and the spread is reported
+    group.sample_size(10);
     for m in [1_000_000usize, 10_000_000] {
         let rate: Vec<f64> = record(m).collect();
         run(&mut group, &rate, &format!("{m}_f64"));
     }
-    group.sample_size(10);
     let rate: Vec<f32> = record(100_000_000).map(|v| v as f32).collect();
     run(&mut group, &rate, "100000000_f32");
     group.finish();

@@ -182,10 +182,13 @@ fn short_and_bad_records_are_errors() {
     );
 }
 
-/// Results do not depend on the number of threads (block partial sums are added in block order).
+/// Results do not depend on the number of threads (block partial sums are added in block order), and
+/// one thread reusing its buffers over every block still matches the definition. 300 000 samples make
+/// the number of far windows per block shrink from 5 (n = 16384 … 131072) to 3 near the record's end,
+/// so a buffer left over from an earlier block would be read if the reuse were wrong.
 #[test]
 fn same_result_on_one_thread() {
-    let rate = mixed(5, 40_000);
+    let rate = mixed(5, 300_000);
     let many = overlapping_allan_variance(&rate, 1.0, &TauSet::Octave).unwrap();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
@@ -193,4 +196,8 @@ fn same_result_on_one_thread() {
         .unwrap();
     let one = pool.install(|| overlapping_allan_variance(&rate, 1.0, &TauSet::Octave).unwrap());
     assert_eq!(many, one);
+    for p in &one.points {
+        let r = reference_avar(&rate, p.n);
+        assert!(rel(p.avar, r) <= 1e-12, "n {}: {} vs {}", p.n, p.avar, r);
+    }
 }

@@ -361,13 +361,13 @@ impl<'a, T: Sample> Centred<'a, T> {
         if sums.len() < windows.len() {
             sums.resize_with(windows.len(), Vec::new);
         }
-        for (pair, out_pair) in windows.chunks(2).zip(sums.chunks_mut(2)) {
+        for (pair, out_pair) in windows.chunks(2).zip(sums[..windows.len()].chunks_mut(2)) {
             match (pair, out_pair) {
                 ([(c1, l1), (c2, l2)], [o1, o2]) => {
                     self.local_sums_pair((c1 * BLOCK, *l1, o1), (c2 * BLOCK, *l2, o2))
                 }
                 ([(c1, l1)], [o1]) => self.local_sums(c1 * BLOCK, *l1, o1),
-                _ => {}
+                _ => unreachable!("chunks of equal-length slices pair up"),
             }
         }
         let window = |s: usize| {
