@@ -27,7 +27,7 @@ use std::fmt;
 use rayon::prelude::*;
 
 use super::Sample;
-use super::compensated::{CompensatedSum, two_sum};
+use super::compensated::CompensatedSum;
 
 /// Samples per block: the unit of work and the checkpoint spacing (a power of two, so octave cluster
 /// sizes of at least one block start their windows on checkpoints; 128 KiB of f64 per window fits
@@ -406,17 +406,18 @@ struct Scratch {
     sums: Vec<Vec<f64>>,
 }
 
-/// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², four accumulators in a fixed order (vectorizable,
-/// deterministic).
+/// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², eight accumulators in a fixed order (vectorizable,
+/// enough independent chains to hide the add latency; deterministic).
 #[inline]
 fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
-    let mut acc = [0.0f64; 4];
-    let c0 = w0.chunks_exact(4);
-    let c1 = w1.chunks_exact(4);
-    let c2 = w2.chunks_exact(4);
+    const LANES: usize = 8;
+    let mut acc = [0.0f64; LANES];
+    let c0 = w0.chunks_exact(LANES);
+    let c1 = w1.chunks_exact(LANES);
+    let c2 = w2.chunks_exact(LANES);
     let (r0, r1, r2) = (c0.remainder(), c1.remainder(), c2.remainder());
     for ((a, b), c) in c0.zip(c1).zip(c2) {
-        for l in 0..4 {
+        for l in 0..LANES {
             let d = k + ((c[l] - b[l]) - (b[l] - a[l]));
             acc[l] += d * d;
         }
@@ -425,9 +426,11 @@ fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
         let d = k + ((c - b) - (b - a));
         acc[0] += d * d;
     }
-    let (s01, e01) = two_sum(acc[0], acc[1]);
-    let (s23, e23) = two_sum(acc[2], acc[3]);
-    s01 + s23 + (e01 + e23)
+    let mut total = CompensatedSum::default();
+    for a in acc {
+        total.add(a);
+    }
+    total.value()
 }
 
 /// A plain sum with four accumulators (vectorizable; error ~ε·√(len/4) relative).
