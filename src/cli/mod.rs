@@ -3,6 +3,7 @@
 //! Exit codes: 0 success, 1 findings (errors in a specification or in data), 2 the command could not run
 //! (unreadable file, bad arguments, unwritable output).
 
+mod analyze;
 mod catalog;
 mod check;
 mod eval;
@@ -37,6 +38,8 @@ enum Command {
     Simulate(Box<simulate::SimulateArgs>),
     /// Evaluate the 8.3 model equation: output, each term, and the worst case over ranges.
     Eval(Box<eval::EvalArgs>),
+    /// Reduce gyro test data as the Part II results subclauses prescribe (12.9.4, 12.11.4, 12.12.4).
+    Analyze(Box<analyze::AnalyzeArgs>),
 }
 
 /// Exit code for findings in the input (a specification error, bad data).
@@ -67,6 +70,7 @@ pub fn main() -> ExitCode {
         Command::Catalog(args) => catalog::run(&args),
         Command::Simulate(args) => simulate::run(*args),
         Command::Eval(args) => eval::run(*args),
+        Command::Analyze(args) => analyze::run(*args),
     }
 }
 
