@@ -4,3 +4,4 @@
 //! tool produces is derived from those two. See ARCHITECTURE.md for the module map.
 
 pub mod cli;
+pub mod resonator;
