@@ -7,6 +7,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+pub mod simulate_resonator;
+
 /// Write, check and test Coriolis vibratory gyro specifications (IEEE Std 1431-2004).
 #[derive(Debug, Parser)]
 #[command(name = "cvgspec", version, about, propagate_version = true)]
@@ -16,7 +18,10 @@ pub struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
-enum Command {}
+enum Command {
+    /// Simulate the Annex B resonator (temporary top-level entry until `simulate resonator` lands).
+    Resonator(simulate_resonator::ResonatorArgs),
+}
 
 /// Exit code for findings in the input (a specification error, bad data).
 pub const EXIT_FINDINGS: u8 = 1;
@@ -33,5 +38,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    match cli.command {}
+    match cli.command {
+        Command::Resonator(args) => simulate_resonator::run(args),
+    }
 }

@@ -120,11 +120,13 @@ fn scales(s: &Scene) -> Scales {
             per_angle: 1.0,
         },
         // A spurious readout angle δθ = δcy/cx0 reads as a rate δθ·bandwidth/k through the loop or the
-        // open-loop readout; a relative envelope error scales the rate reading itself.
+        // open-loop readout. A relative error of the envelope dynamics misstates every force the
+        // loops apply by that fraction, and the readout takes any in-phase force for rate: the
+        // largest are the rate's own and the quadrature force ½|Δω|·a0, i.e. ½|Δω|/k of rate.
         PrimaryOutput::RateEstimate => Scales {
             amplitude: a0,
             rate,
-            per_relative: rate,
+            per_relative: rate + 0.5 * r.delta_omega.abs() / r.angular_gain,
             per_angle: bandwidth / r.angular_gain,
         },
     }
@@ -166,19 +168,17 @@ fn averaged_terms(s: &Scene, sc: &Scales) -> Vec<ErrorTerm> {
             value: offset * step_sensitivity(s, sc),
         });
     }
-    // Second-order averaging: the mode-frequency corrections of relative size ε² (e.g. the split's
-    // √(ω² ± ωΔω) expansion, Δω·ε²/8) turn into secular errors. An isotropic resonator's precession is
-    // exact, so only the anisotropy (|Δω| + |Δ(1/τ)|) drives the angle; the amplitude decays at a rate
-    // in error by ε²/τ.
+    // Second-order averaging: the exact mode frequencies differ from the averaged ones by relative
+    // terms of order ε² (from λ⁴ + (ω1² + ω2² + 4k²Ω²)λ² + ω1²ω2² = 0: the beat is
+    // √(Δω² + 4k²Ω²)·(1 + O(ε²)), and exactly 2kΩ when isotropic). Only the anisotropy
+    // |Δω| + |Δ(1/τ)| therefore turns into a secular angle error, (|Δω| + |Δ(1/τ)|)·ε²·T (the
+    // expansion's 1/8 kept as margin); a rebalance loop holding θ reads that drift rate as a rate
+    // error (÷k); the amplitude decays at a rate in error by ε²/τ.
+    let anisotropy = r.delta_omega.abs() + r.delta_inverse_tau.abs();
     let secular = match s.primary() {
-        PrimaryOutput::Angle => (r.delta_omega.abs() + r.delta_inverse_tau.abs()) * eps * t,
+        PrimaryOutput::Angle => anisotropy * eps * eps * t,
         PrimaryOutput::Amplitude => sc.amplitude * eps * eps * r.inverse_tau * t,
-        PrimaryOutput::RateEstimate => {
-            (r.delta_omega.abs() + r.delta_inverse_tau.abs())
-                * eps
-                * sc.per_angle.min(1.0 / t.max(1e-300))
-                + eps * eps * sc.rate
-        }
+        PrimaryOutput::RateEstimate => anisotropy * eps * eps / r.angular_gain,
     };
     terms.push(ErrorTerm {
         name: "second-order averaging terms (secular)",
@@ -236,6 +236,27 @@ fn analytic_terms(s: &Scene, sc: &Scales) -> Option<Vec<ErrorTerm>> {
             add(
                 "Coriolis coupling into the amplitude loop",
                 sc.rate * (k * omega_max / wl).powi(2),
+            );
+            // The closed form is the continuous-time loop; the loops update every Δt, which changes
+            // the response by a relative O((ωL + ν)·Δt): for a step, on what is left of the transient
+            // (overshoot factor 2) when the comparison window opens at T/2.
+            let wr = gains.rate.integral.sqrt();
+            let dt = s.loop_interval();
+            let residual = match s.rate {
+                RateProfile::Step { before, after, at } => {
+                    let zeta = gains.rate.proportional / (2.0 * wr);
+                    2.0 * (after - before).abs() * (-zeta * wr * (0.5 * t - at).max(0.0)).exp()
+                }
+                RateProfile::Sinusoid {
+                    amplitude,
+                    frequency_hz,
+                    ..
+                } => amplitude.abs() * (1.0 + 2.0 * std::f64::consts::PI * frequency_hz / wr),
+                RateProfile::Constant { .. } => 0.0,
+            };
+            add(
+                "loop updated every Δt, closed form in continuous time",
+                residual * wr * dt,
             );
         }
         (
@@ -359,7 +380,9 @@ pub fn choose(s: &Scene) -> Choice {
     let updates = s.updates() as f64;
     let full_steps = updates * f64::from(s.cycles_per_update) * f64::from(s.steps_per_cycle);
     let records = (updates / f64::from(s.updates_per_record)).ceil() + 1.0;
-    // The full model recomputes its 10×10 exponential (≈ 50 step-equivalents) at every step when Ω varies.
+    // Cost in step equivalents: an analytic record is one evaluation, an averaged update a 2×2
+    // complex propagation plus the loops (two), a full step one 4×4 propagation; the full model
+    // also recomputes its 10×10 exponential (≈ 50 step-equivalents) at every step when Ω varies.
     let full_cost = if s.rate.max_rate_derivative() > 0.0 {
         50.0 * full_steps
     } else {
@@ -377,7 +400,7 @@ pub fn choose(s: &Scene) -> Choice {
             fidelity: Fidelity::Averaged,
             available: true,
             terms: averaged_terms(s, &sc),
-            cost: updates,
+            cost: 2.0 * updates,
         },
         ErrorEstimate {
             fidelity: Fidelity::Full,

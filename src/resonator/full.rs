@@ -65,10 +65,15 @@ pub struct FullModel {
     rotors: Vec<C>,
     n: u64,
     cache: Option<((u64, u64), StepOperator)>,
+    /// The osculating envelope at the ends of the last `steps_per_cycle` steps.
+    window: Vec<C2>,
 }
 
+type C2 = [C; 2];
+
 impl FullModel {
-    /// Starts at t = 0 from the oscillation whose envelope in the frame at `frame_frequency` is `z0`.
+    /// Starts at t = 0 from the oscillation whose envelope in the frame at `frame_frequency` is `z0`;
+    /// `steps_per_cycle` is rounded up to a multiple of 4 (the demodulator's taps).
     pub fn new(
         resonator: Resonator,
         frame_frequency: f64,
@@ -77,7 +82,7 @@ impl FullModel {
         z0: CVec2,
         steps_per_cycle: u32,
     ) -> FullModel {
-        let steps_per_cycle = steps_per_cycle.max(2);
+        let steps_per_cycle = steps_per_cycle.max(4).div_ceil(4) * 4;
         let h = 2.0 * std::f64::consts::PI / (frame_frequency * f64::from(steps_per_cycle));
         let rotors = (0..steps_per_cycle)
             .map(|j| {
@@ -106,7 +111,18 @@ impl FullModel {
             rotors,
             n: 0,
             cache: None,
+            window: vec![z0; steps_per_cycle as usize],
         }
+    }
+
+    /// The ideal quadrature demodulator at one instant: Z = e^{−iφ}(r − i·ṙ/ωr).
+    pub fn osculating(&self) -> C2 {
+        let e = self.rotor(self.n).conj();
+        let wr = self.frame_frequency;
+        [
+            e * C::new(self.state[0], -self.state[2] / wr),
+            e * C::new(self.state[1], -self.state[3] / wr),
+        ]
     }
 
     /// The integration step, s.
@@ -188,16 +204,22 @@ impl Plant for FullModel {
             }
             self.state = next;
             self.n += 1;
+            let slot = (self.n % u64::from(self.steps_per_cycle)) as usize;
+            self.window[slot] = self.osculating();
         }
     }
 
+    /// The demodulator output. The instantaneous components carry a ripple at about 2ωr (the
+    /// counter-rotating part, of relative size ε); a quarter cycle later it has the opposite sign
+    /// and half a cycle later the same, so Z = ¾·Z(t) + ½·Z(t − T/4) − ¼·Z(t − T/2) cancels it
+    /// while its weights (sum 1, first moment 0) leave the slow envelope without first-order delay.
     fn envelope(&self) -> CVec2 {
-        // The ideal demodulator: Z = e^{−iφ}(r − i·ṙ/ωr) (in-phase and quadrature parts of x and y).
-        let e = self.rotor(self.n).conj();
-        let wr = self.frame_frequency;
+        let n = self.window.len() as u64;
+        let at = |back: u64| self.window[((self.n + n - back) % n) as usize];
+        let (z0, z1, z2) = (at(0), at(n / 4), at(n / 2));
         [
-            e * C::new(self.state[0], -self.state[2] / wr),
-            e * C::new(self.state[1], -self.state[3] / wr),
+            z0[0] * 0.75 + z1[0] * 0.5 - z2[0] * 0.25,
+            z0[1] * 0.75 + z1[1] * 0.5 - z2[1] * 0.25,
         ]
     }
 

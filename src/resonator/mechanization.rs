@@ -253,9 +253,10 @@ impl Controller {
                 let u_quad = self.quadrature_loop.update(&gains.quadrature, sy, dt);
                 // g = (u_amp, −u_rate + i·u_quad) in the reference frame.
                 let g = [C::new(u_amp, 0.0), C::new(-u_rate, u_quad)];
+                let force = self.to_force(&g, delta * dt);
                 self.reference_phase += delta * dt;
                 LoopOutput {
-                    force: self.to_force(&g),
+                    force,
                     rate_estimate: Some(estimate),
                 }
             }
@@ -276,18 +277,23 @@ impl Controller {
                 let gp = [C::new(u_amp, 0.0), C::new(0.0, u_quad)];
                 let (s, c) = p.theta.sin_cos();
                 let g = [gp[0] * c - gp[1] * s, gp[0] * s + gp[1] * c];
+                let force = self.to_force(&g, delta * dt);
                 self.reference_phase += delta * dt;
                 LoopOutput {
-                    force: self.to_force(&g),
+                    force,
                     rate_estimate: None,
                 }
             }
         }
     }
 
-    /// F_nominal = 2i·ωr·g·e^{iψ}.
-    fn to_force(&self, g: &CVec2) -> CVec2 {
-        let e = C::new(0.0, self.reference_phase).exp() * C::new(0.0, 2.0 * self.frame_frequency);
+    /// F_nominal = 2i·ωr·g·e^{i(ψ + Δψ/2)}: the force is held over the interval in which the
+    /// reference advances by Δψ = δ·Δt, so it is phased at the interval's middle; a force held at
+    /// the interval's start would lag the orbit it acts on by Δψ/2 and leak the quadrature force
+    /// into the rebalance force (a rate error of (Δψ/2)·u_q/k).
+    fn to_force(&self, g: &CVec2, advance: f64) -> CVec2 {
+        let e = C::new(0.0, self.reference_phase + 0.5 * advance).exp()
+            * C::new(0.0, 2.0 * self.frame_frequency);
         [g[0] * e, g[1] * e]
     }
 }

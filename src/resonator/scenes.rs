@@ -58,7 +58,8 @@ impl SceneKind {
 /// Which output a scene is judged on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PrimaryOutput {
-    /// The vibration amplitude a (m).
+    /// The vibration amplitude √(a² + q²) (m): the orbit's energy amplitude, which the split only
+    /// moves between a and q.
     Amplitude,
     /// The pendulum angle θ (rad).
     Angle,
@@ -69,7 +70,7 @@ pub enum PrimaryOutput {
 impl PrimaryOutput {
     pub fn name(&self) -> &'static str {
         match self {
-            PrimaryOutput::Amplitude => "amplitude a (m)",
+            PrimaryOutput::Amplitude => "vibration amplitude √(a² + q²) (m)",
             PrimaryOutput::Angle => "pendulum angle θ (rad)",
             PrimaryOutput::RateEstimate => "rate estimate Ω̂ (rad/s)",
         }
@@ -239,11 +240,15 @@ impl Scene {
         };
         positive("duration", self.duration)?;
         positive("accuracy", self.accuracy)?;
-        if self.cycles_per_update == 0 || self.steps_per_cycle < 2 || self.updates_per_record == 0 {
+        if self.cycles_per_update == 0
+            || self.steps_per_cycle < 4
+            || !self.steps_per_cycle.is_multiple_of(4)
+            || self.updates_per_record == 0
+        {
             return Err(SceneError::OutOfRange {
                 name: "cycles per update / steps per cycle / updates per record",
                 value: 0.0,
-                expected: "at least 1, 2 and 1",
+                expected: "at least 1, a multiple of 4 and at least 1",
             });
         }
         let needs = match self.kind {
@@ -581,7 +586,7 @@ impl Scene {
     /// The primary output of a record.
     pub fn primary_value(&self, rec: &Record) -> f64 {
         match self.primary() {
-            PrimaryOutput::Amplitude => rec.pendulum.a,
+            PrimaryOutput::Amplitude => rec.pendulum.a.hypot(rec.pendulum.q),
             PrimaryOutput::Angle => rec.pendulum.theta,
             PrimaryOutput::RateEstimate => rec.rate_estimate.unwrap_or(f64::NAN),
         }
