@@ -233,3 +233,31 @@ fn full_model_converges_at_order_two() {
         assert!((3.6..=4.4).contains(&ratio), "ratio {ratio}");
     }
 }
+
+#[test]
+fn vibration_at_the_drive_and_difference_frequencies() {
+    use cvgspec::resonator::mechanization::Mechanization;
+    use cvgspec::resonator::stimulus::Vibration;
+    // Open loop at Q = 1e3 with 1 g through a mass unbalance of 1e-3, at the drive frequency (the
+    // averaged model keeps it) and at the split (0.1 Hz, far off resonance: the averaged model keeps
+    // only its co-rotating part and its estimate must say so).
+    let r = resonator(1000.0, 0.1, 1e3);
+    let wx = r.omega_x_squared().sqrt();
+    let mech = Mechanization::OpenLoop {
+        forcing_frequency: wx,
+        force: 2.0 * wx * A0 * r.inverse_tau_x(),
+    };
+    for nu_hz in [wx / (2.0 * std::f64::consts::PI), 0.1] {
+        let mut s = scene(
+            SceneKind::Vibration,
+            mech,
+            r,
+            RateProfile::Constant { rate: 0.0 },
+            2.0,
+        );
+        s.vibration = Some(Vibration::along(nu_hz, 9.80665, 0.4, [1e-3, 1e-3]));
+        for f in Fidelity::ALL {
+            assert_within_estimate(&s, f);
+        }
+    }
+}

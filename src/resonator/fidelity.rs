@@ -144,6 +144,15 @@ fn loop_or_readout_bandwidth(s: &Scene) -> f64 {
     }
 }
 
+/// Output error per radian of envelope error (an angle for θ, through the loop for a rate, a
+/// fraction of a0 for the amplitude).
+fn envelope_angle_to_output(s: &Scene, sc: &Scales) -> f64 {
+    match s.primary() {
+        PrimaryOutput::Amplitude => sc.amplitude,
+        _ => sc.per_angle,
+    }
+}
+
 /// ε: the averaging parameter for the scene (including a detuned reference in open loop). The loops'
 /// forces in steady state are of the size of the terms they cancel, so they add nothing of their own.
 pub fn averaging_parameter(s: &Scene) -> f64 {
@@ -184,6 +193,30 @@ fn averaged_terms(s: &Scene, sc: &Scales) -> Vec<ErrorTerm> {
         name: "second-order averaging terms (secular)",
         value: secular,
     });
+    if s.rate.max_rate_derivative() > 0.0 {
+        // Ω(t) is frozen at each loop interval's middle (exponential midpoint over Δt): the local
+        // error Δt³/12·‖[N, Ṅ]‖ + Δt³/24·‖N̈‖ with ‖[N, Ṅ]‖ ≈ |Δω|·k|Ω̇| (the split does not commute
+        // with the Coriolis rotation) and ‖N̈‖ ≈ k|Ω̈|, summed over T/Δt intervals, as an angle.
+        let dt = s.loop_interval();
+        let k = r.angular_gain;
+        let local = r.delta_omega.abs() * k * s.rate.max_rate_derivative() / 12.0
+            + k * s.rate.max_rate_second_derivative() / 24.0;
+        terms.push(ErrorTerm {
+            name: "Ω(t) frozen over each loop interval",
+            value: t * dt * dt * local * envelope_angle_to_output(s, sc),
+        });
+    }
+    if let (PrimaryOutput::Angle, Mechanization::WholeAngle { gains, .. }) =
+        (s.primary(), s.mechanization)
+    {
+        // The quadrature loop holds q/a ≈ |Δω|/(2ωL); the averaged model misstates it by the
+        // relative ε, and θ̇ responds to q through the split: a drift |Δω|·ε·|Δω|/(2ωL).
+        let wl = gains.quadrature.integral.sqrt();
+        terms.push(ErrorTerm {
+            name: "held quadrature misstated by ε, through the split",
+            value: r.delta_omega.powi(2) * eps * t / (2.0 * wl),
+        });
+    }
     if let Some(v) = &s.vibration {
         // Averaging keeps the co-rotating part of a force at ν and drops the counter-rotating one,
         // whose envelope amplitude is |G|/(2ωr(ωr + ν)).
