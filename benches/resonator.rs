@@ -280,9 +280,11 @@ fn averaging_table() {
         let mut full = FullModel::new(r, r.omega, rate, None, z0, 64);
         let mut worst_theta: f64 = 0.0;
         let mut worst_a: f64 = 0.0;
-        for _ in 0..1000 {
-            avg.advance(1e-3, &zero);
-            full.advance(1e-3, &zero);
+        // Sample every 1.125 carrier cycles so the 2ω ripple of the osculating components is seen at
+        // every phase (whole-cycle samples would always catch it at the same phase).
+        for _ in 0..889 {
+            avg.advance(1.125e-3, &zero);
+            full.advance(1.125e-3, &zero);
             let pa = Pendulum::from_envelope(&avg.envelope(), 0.5);
             let pf = Pendulum::from_envelope(&full.osculating(), pa.theta);
             worst_theta = worst_theta.max((pa.theta - pf.theta).abs());
