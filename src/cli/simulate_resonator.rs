@@ -135,6 +135,8 @@ pub struct ResonatorArgs {
     #[arg(long, default_value_t = 2000)]
     pub records: u64,
     /// Accuracy needed on the scene's primary output (amplitude, angle or rate), with its unit.
+    /// With --fidelity auto the exit code is 1 when no fidelity's estimated error meets it (the
+    /// run still uses the most accurate one).
     #[arg(long)]
     pub accuracy: Option<String>,
     /// Output file ("-" for standard output).

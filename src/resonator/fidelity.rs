@@ -224,13 +224,7 @@ fn averaged_terms(s: &Scene, sc: &Scales) -> Vec<ErrorTerm> {
         let dropped = v.peak_force() / (2.0 * wr * (wr + v.angular_frequency()));
         terms.push(ErrorTerm {
             name: "counter-rotating vibration response dropped by averaging",
-            value: dropped / sc.amplitude
-                * sc.per_angle
-                    .max(if s.primary() == PrimaryOutput::Amplitude {
-                        sc.amplitude
-                    } else {
-                        0.0
-                    }),
+            value: dropped / sc.amplitude * envelope_angle_to_output(s, sc),
         });
     }
     terms

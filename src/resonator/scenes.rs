@@ -190,8 +190,10 @@ pub struct Run {
     pub steps: u64,
 }
 
-/// The most integration steps one run may take (about a minute of wall time for the full model).
+/// The most integration steps (or loop updates) one run may take: about a minute of wall time.
 pub const STEP_LIMIT: f64 = 2e9;
+/// The most output records one run may keep in memory.
+pub const RECORD_LIMIT: f64 = 1e7;
 
 impl Scene {
     /// The scene's primary output.
@@ -249,6 +251,31 @@ impl Scene {
                 name: "cycles per update / steps per cycle / updates per record",
                 value: 0.0,
                 expected: "at least 1, a multiple of 4 and at least 1",
+            });
+        }
+        if let Mechanization::ForceRebalance { gains, .. }
+        | Mechanization::WholeAngle { gains, .. } = self.mechanization
+        {
+            // The PI loops are updated every Δt; ωL·Δt must stay well inside the discrete loop's
+            // stability region (about 2 for Kp·Δt) for the loop to behave like its design.
+            let fastest = [gains.phase, gains.amplitude, gains.quadrature, gains.rate]
+                .iter()
+                .map(|g| g.proportional.max(g.integral.abs().sqrt()))
+                .fold(0.0, f64::max);
+            let product = fastest * self.loop_interval();
+            if !(product.is_finite() && product <= 0.5) {
+                return Err(SceneError::OutOfRange {
+                    name: "loop gain × loop interval (Kp·Δt)",
+                    value: product,
+                    expected: "at most 0.5: lower the loop bandwidth or update the loops more often",
+                });
+            }
+        }
+        let records = self.updates() as f64 / f64::from(self.updates_per_record);
+        if self.updates() as f64 > STEP_LIMIT || records > RECORD_LIMIT {
+            return Err(SceneError::TooLong {
+                steps: self.updates() as f64,
+                limit: STEP_LIMIT,
             });
         }
         let needs = match self.kind {
