@@ -271,6 +271,26 @@ impl Scene {
                 });
             }
         }
+        match (self.kind, self.interrupt, self.vibration) {
+            (SceneKind::PowerInterrupt, None, _) | (SceneKind::Vibration, _, None) => {
+                return Err(SceneError::OutOfRange {
+                    name: "power interrupt or vibration of the scene",
+                    value: 0.0,
+                    expected: "given for the power-interrupt and vibration scenes",
+                });
+            }
+            (SceneKind::PowerInterrupt, Some(i), _) => {
+                positive("power interrupt length", i.length)?;
+                if !(i.start.is_finite() && i.start >= 0.0) {
+                    return Err(SceneError::OutOfRange {
+                        name: "power interrupt start",
+                        value: i.start,
+                        expected: "zero or later",
+                    });
+                }
+            }
+            _ => {}
+        }
         let records = self.updates() as f64 / f64::from(self.updates_per_record);
         if self.updates() as f64 > STEP_LIMIT || records > RECORD_LIMIT {
             return Err(SceneError::TooLong {
@@ -516,10 +536,19 @@ impl Scene {
                 })
                 .collect(),
             (SceneKind::PowerInterrupt, Mechanization::WholeAngle { amplitude, .. }) => {
-                let i = self.interrupt.ok_or(SceneError::OutOfRange {
+                let i = self.interrupt.ok_or(no_form.clone())?;
+                // 5.3.7.3: the free run over the interrupt, from the angle reached at its start.
+                let th_i = analytic::precession_angle(r, theta0, &self.rate, i.start);
+                let jump = super::products::power_interrupt_angle_error(
+                    r,
+                    th_i,
+                    self.rate.rate(i.start),
+                    i.length,
+                )
+                .map_err(|_| SceneError::OutOfRange {
                     name: "power interrupt length",
-                    value: 0.0,
-                    expected: "given for the power-interrupt scene",
+                    value: i.length,
+                    expected: "a finite number greater than zero",
                 })?;
                 times
                     .iter()
@@ -527,15 +556,7 @@ impl Scene {
                         let mut theta = analytic::precession_angle(r, theta0, &self.rate, t)
                             + analytic::damping_drift(r, theta0) * t;
                         if t >= i.start + i.length {
-                            let th_i = analytic::precession_angle(r, theta0, &self.rate, i.start);
-                            theta += super::products::power_interrupt_angle_error(
-                                r,
-                                th_i,
-                                self.rate.rate(i.start),
-                                i.length,
-                            )
-                            .unwrap_or(0.0)
-                                - analytic::damping_drift(r, theta0) * i.length;
+                            theta += jump - analytic::damping_drift(r, theta0) * i.length;
                         }
                         pendulum_record(t, amplitude, theta, None)
                     })
