@@ -11,6 +11,7 @@ pub mod diagnostic;
 pub mod model;
 pub mod output;
 pub mod quantity;
+pub mod resonator;
 pub mod report;
 pub mod schema;
 pub mod sim;

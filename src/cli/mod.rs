@@ -10,6 +10,7 @@ mod eval;
 mod new;
 mod schema;
 mod simulate;
+mod simulate_resonator;
 
 use std::io::Write;
 use std::process::ExitCode;

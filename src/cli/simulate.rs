@@ -27,7 +27,10 @@ pub struct SimulateArgs {
 
 /// Other simulators (each one variant and one dispatch arm in [`run`]).
 #[derive(Debug, Subcommand)]
-enum SimulateCommand {}
+enum SimulateCommand {
+    /// Simulate the Annex B resonator at the fidelity the scene needs.
+    Resonator(Box<super::simulate_resonator::ResonatorArgs>),
+}
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum SceneName {
@@ -574,7 +577,9 @@ fn modeled(sim: &Simulation) -> String {
 /// Runs `cvgspec simulate`.
 pub fn run(args: SimulateArgs) -> ExitCode {
     if let Some(command) = args.command {
-        match command {}
+        return match command {
+            SimulateCommand::Resonator(r) => super::simulate_resonator::run(*r),
+        };
     }
     let a = args.run;
     let prepared = (|| -> Result<(Simulation, Unit), Usage> {
