@@ -32,11 +32,19 @@ fn csv_and_raw_outputs_agree_and_are_reproducible() {
         let p = path(file);
         a.extend(["-o", &p, "--output-format", format]);
         let out = cvgspec(&a);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         std::fs::read(p).unwrap()
     };
     let csv = String::from_utf8(run("a.csv", "csv")).unwrap();
-    assert_eq!(String::from_utf8(run("b.csv", "csv")).unwrap(), csv, "same seed, same bytes");
+    assert_eq!(
+        String::from_utf8(run("b.csv", "csv")).unwrap(),
+        csv,
+        "same seed, same bytes"
+    );
     let mut lines = csv.lines();
     assert_eq!(lines.next(), Some("time_s,rate,true_rate"));
     let rates: Vec<f64> = lines
@@ -57,7 +65,10 @@ fn csv_and_raw_outputs_agree_and_are_reproducible() {
     // The mean is the 1 deg/h bias within the noise: the flicker and random walk over 2.5 s are
     // tiny, and the white part's mean has σ = N/√T = 0.15·60/√2.5 (deg/h) = 5.7 deg/h; 6σ bound.
     let mean_deg_h = rates.iter().sum::<f64>() / 250.0 * 3600.0;
-    assert!((mean_deg_h - 1.0).abs() < 6.0 * 5.7, "mean {mean_deg_h} deg/h");
+    assert!(
+        (mean_deg_h - 1.0).abs() < 6.0 * 5.7,
+        "mean {mean_deg_h} deg/h"
+    );
     let other_seed = {
         let mut a = DRIFT.to_vec();
         a[DRIFT.len() - 1] = "8";
@@ -105,11 +116,41 @@ fn bad_arguments_exit_2_and_leave_no_file() {
     let target = dir.path().join("out.csv");
     let t = target.to_string_lossy().into_owned();
     for bad in [
-        vec!["simulate", "--sample-rate", "100", "--duration", "1h", "--noise", "N=0.1 deg/h"],
-        vec!["simulate", "--sample-rate", "100", "--duration", "1h", "--noise", "Z=1"],
+        vec![
+            "simulate",
+            "--sample-rate",
+            "100",
+            "--duration",
+            "1h",
+            "--noise",
+            "N=0.1 deg/h",
+        ],
+        vec![
+            "simulate",
+            "--sample-rate",
+            "100",
+            "--duration",
+            "1h",
+            "--noise",
+            "Z=1",
+        ],
         vec!["simulate", "--sample-rate", "-5", "--duration", "1h"],
-        vec!["simulate", "--sample-rate", "100", "--scene", "scale-factor"],
-        vec!["simulate", "--sample-rate", "100", "--duration", "1h", "--output-type", "analog"],
+        vec![
+            "simulate",
+            "--sample-rate",
+            "100",
+            "--scene",
+            "scale-factor",
+        ],
+        vec![
+            "simulate",
+            "--sample-rate",
+            "100",
+            "--duration",
+            "1h",
+            "--output-type",
+            "analog",
+        ],
     ] {
         let mut a = bad.clone();
         a.extend(["-o", &t]);
@@ -129,7 +170,11 @@ fn bad_arguments_exit_2_and_leave_no_file() {
         &missing.to_string_lossy(),
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing left behind");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "nothing left behind"
+    );
 }
 
 #[test]
@@ -147,12 +192,19 @@ fn eval_prints_the_output_and_each_term() {
         "--format",
         "json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     // I + D = 36000 + 1 + 0.01·40 + 2 = 36003.4 deg/h; ÷ (1 + 250e-6) ÷ 36 (deg/h)/LSB.
     let expected = 36003.4 / 1.00025 / 36.0;
     let output = v["output"]["value"].as_f64().unwrap();
-    assert!((output / expected - 1.0).abs() < 1e-12, "{output} vs {expected}");
+    assert!(
+        (output / expected - 1.0).abs() < 1e-12,
+        "{output} vs {expected}"
+    );
     assert_eq!(v["output"]["unit"], "LSB");
     let symbols: Vec<&str> = v["terms"]
         .as_array()
@@ -177,7 +229,11 @@ fn eval_worst_case_over_ranges() {
         "--format",
         "json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     // Error = DF + DT·ΔT, largest at ΔT = 60 K (85 °C): 1 + 0.6 = 1.6 deg/h.
     let e = v["worst_case"]["error"]["value"].as_f64().unwrap();

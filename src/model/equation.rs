@@ -105,6 +105,26 @@ pub struct Contribution {
     pub value: f64,
 }
 
+/// The model equation at one operating point with DR left open (see
+/// [`Coefficients::operating_point`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OperatingPoint {
+    /// The sum of every rate term of I + D except DR (rad/s).
+    pub deterministic: f64,
+    /// Output per rad/s of I + D: the form's S0 factor over 1 + εK.
+    pub gain: f64,
+    /// Indicated rate per unit of output (nominal scale factor only).
+    pub rate_per_output: f64,
+}
+
+impl OperatingPoint {
+    /// The output for a random drift `dr` (rad/s).
+    #[inline]
+    pub fn output(&self, dr: f64) -> f64 {
+        (self.deterministic + dr) * self.gain
+    }
+}
+
 /// The result of one forward evaluation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Evaluation {
@@ -249,10 +269,16 @@ impl Coefficients {
         }
     }
 
-    /// 8.3: the output for the inputs `x`, in the output type's unit, before any rounding of an
-    /// output word. This is the simulator's per-sample path; [`Coefficients::evaluate`] adds the terms.
-    pub fn output(&self, x: &Inputs) -> Result<f64, ModelError> {
-        let rate: f64 = self.rate_terms(x).iter().map(|t| t.1).sum();
+    /// The parts of 8.3 at an operating point that do not depend on the random drift DR:
+    /// `output = (deterministic + DR)·gain`. The simulator evaluates this once per constant stretch
+    /// of a scene and then only adds DR, which is where the throughput comes from.
+    pub fn operating_point(&self, x: &Inputs) -> Result<OperatingPoint, ModelError> {
+        let deterministic: f64 = self
+            .rate_terms(x)
+            .iter()
+            .filter(|t| t.0 != Term::RandomDrift)
+            .map(|t| t.1)
+            .sum();
         let eps: f64 = self
             .scale_factor_terms(x, self.inertial_input(x))
             .iter()
@@ -262,7 +288,17 @@ impl Coefficients {
         if denominator <= 0.0 || !denominator.is_finite() {
             return Err(ModelError::ScaleFactorCollapsed { epsilon: eps });
         }
-        Ok(rate / denominator * self.output_per_rate(x)?)
+        Ok(OperatingPoint {
+            deterministic,
+            gain: self.output_per_rate(x)? / denominator,
+            rate_per_output: self.rate_per_output(x)?,
+        })
+    }
+
+    /// 8.3: the output for the inputs `x`, in the output type's unit, before any rounding of an
+    /// output word: `[I + D][1 + εK]⁻¹` divided by the form's S0 factor.
+    pub fn output(&self, x: &Inputs) -> Result<f64, ModelError> {
+        Ok(self.operating_point(x)?.output(x.random_drift))
     }
 
     /// 8.3: the output and each non-zero term's contribution.
@@ -286,12 +322,18 @@ impl Coefficients {
     /// left-hand side of the 8.3 form divided by the ratiometric `[1 + Kr·(Vref/Vp)]` being unknown to
     /// the user and therefore not removed.
     pub fn indicated_rate(&self, output: f64, x: &Inputs) -> Result<f64, ModelError> {
+        Ok(output * self.rate_per_output(x)?)
+    }
+
+    /// The nominal conversion from output to indicated rate (the inverse of the form's S0 factor,
+    /// without εK): S0, S0·(Vref/Vp) or S0/Δt.
+    fn rate_per_output(&self, x: &Inputs) -> Result<f64, ModelError> {
         Ok(match self.output {
             OutputType::Ratiometric {
                 reference_voltage, ..
-            } => self.s0 * (reference_voltage / self.supply_voltage(x)?) * output,
-            OutputType::WholeAngle { interval } => self.s0 * output / interval,
-            _ => self.s0 * output,
+            } => self.s0 * (reference_voltage / self.supply_voltage(x)?),
+            OutputType::WholeAngle { interval } => self.s0 / interval,
+            _ => self.s0,
         })
     }
 

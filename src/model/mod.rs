@@ -18,7 +18,7 @@ pub use coefficients::{
     AngleHarmonic, Bandwidth, Coefficients, Markov, NoiseCoefficients, OutputType, TurnOnTransient,
     VibrationSensitivities,
 };
-pub use equation::{Contribution, Evaluation, Term};
+pub use equation::{Contribution, Evaluation, OperatingPoint, Term};
 pub use error::ModelError;
 pub use inputs::{BroadbandScaling, Inputs, VibrationLevels};
 pub use worst_case::{EnvironmentRange, MAX_RANGED_VARIABLES, Variable, WorstCase, worst_case};

@@ -64,26 +64,19 @@ fn normal(rng: &mut ChaCha8Rng) -> f64 {
     StandardNormal.sample(rng)
 }
 
-/// The flicker generator of one trial.
-pub struct Flicker {
-    b: f64,
+/// The filter of the flicker generator, planned once and shared by every trial of a simulation:
+/// the FFT plans and the spectrum of the taps.
+#[derive(Clone)]
+pub struct FlickerFilter {
     length: usize,
-    spectrum: Vec<Complex<f64>>,
+    spectrum: Arc<Vec<Complex<f64>>>,
     forward: Arc<dyn RealToComplex<f64>>,
     inverse: Arc<dyn ComplexToReal<f64>>,
-    /// The last `length − 1` inputs.
-    history: Vec<f64>,
-    block_in: Vec<f64>,
-    block_freq: Vec<Complex<f64>>,
-    block_out: Vec<f64>,
-    /// Outputs of the current block not yet handed out: `block_out[next..]` of the valid part.
-    next: usize,
-    rng: ChaCha8Rng,
 }
 
-impl Flicker {
-    /// A generator of flicker with coefficient `b` (rad/s) and `length` filter taps (a power of two).
-    pub fn new(b: f64, length: usize, mut rng: ChaCha8Rng) -> Result<Flicker, SimError> {
+impl FlickerFilter {
+    /// The filter of `length` taps (a power of two of at least 2).
+    pub fn new(length: usize) -> Result<FlickerFilter, SimError> {
         if !length.is_power_of_two() || length < 2 {
             return Err(SimError::Invalid {
                 what: "the flicker filter length must be a power of two of at least 2",
@@ -102,20 +95,55 @@ impl Flicker {
         forward
             .process(&mut taps, &mut spectrum)
             .map_err(|_| SimError::Fft)?;
-        let history = (0..length - 1).map(|_| b * normal(&mut rng)).collect();
-        Ok(Flicker {
-            b,
+        Ok(FlickerFilter {
             length,
-            block_in: forward.make_input_vec(),
-            block_freq: forward.make_output_vec(),
-            block_out: inverse.make_output_vec(),
-            spectrum,
+            spectrum: Arc::new(spectrum),
             forward,
             inverse,
+        })
+    }
+
+    /// The number of taps.
+    pub fn length(&self) -> usize {
+        self.length
+    }
+}
+
+/// The flicker generator of one trial.
+pub struct Flicker {
+    b: f64,
+    length: usize,
+    spectrum: Arc<Vec<Complex<f64>>>,
+    forward: Arc<dyn RealToComplex<f64>>,
+    inverse: Arc<dyn ComplexToReal<f64>>,
+    /// The last `length − 1` inputs.
+    history: Vec<f64>,
+    block_in: Vec<f64>,
+    block_freq: Vec<Complex<f64>>,
+    block_out: Vec<f64>,
+    /// Outputs of the current block not yet handed out: `block_out[next..]` of the valid part.
+    next: usize,
+    rng: ChaCha8Rng,
+}
+
+impl Flicker {
+    /// A generator of flicker with coefficient `b` (rad/s) through `filter`.
+    pub fn new(b: f64, filter: &FlickerFilter, mut rng: ChaCha8Rng) -> Flicker {
+        let length = filter.length;
+        let history = (0..length - 1).map(|_| b * normal(&mut rng)).collect();
+        Flicker {
+            b,
+            length,
+            block_in: filter.forward.make_input_vec(),
+            block_freq: filter.forward.make_output_vec(),
+            block_out: filter.inverse.make_output_vec(),
+            spectrum: Arc::clone(&filter.spectrum),
+            forward: Arc::clone(&filter.forward),
+            inverse: Arc::clone(&filter.inverse),
             history,
             next: length,
             rng,
-        })
+        }
     }
 
     /// The number of filter taps.
@@ -135,7 +163,7 @@ impl Flicker {
         self.forward
             .process(&mut self.block_in, &mut self.block_freq)
             .map_err(|_| SimError::Fft)?;
-        for (x, h) in self.block_freq.iter_mut().zip(&self.spectrum) {
+        for (x, h) in self.block_freq.iter_mut().zip(self.spectrum.iter()) {
             *x *= h;
         }
         self.inverse

@@ -22,7 +22,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use super::SimError;
-use super::flicker::{self, Flicker};
+use super::flicker::{Flicker, FlickerFilter};
 use super::rng::{MAX_MARKOV_TERMS, Stream, generator};
 use crate::model::NoiseCoefficients;
 
@@ -69,12 +69,12 @@ pub struct RandomDrift {
 }
 
 impl RandomDrift {
-    /// The generator for `noise` at sample interval `dt` (s) for a record of `samples`, trial `trial`
-    /// of seed `seed`.
+    /// The generator for `noise` at sample interval `dt` (s), trial `trial` of seed `seed`; the
+    /// flicker term (if B is given) runs through `flicker`, which must then be given.
     pub fn new(
         noise: &NoiseCoefficients,
         dt: f64,
-        samples: usize,
+        flicker: Option<&FlickerFilter>,
         seed: u64,
         trial: u64,
     ) -> Result<RandomDrift, SimError> {
@@ -87,14 +87,18 @@ impl RandomDrift {
             sigma: noise.n / dt.sqrt(),
             rng: generator(seed, trial, Stream::AngleRandomWalk),
         });
-        let flicker = if noise.b > 0.0 {
-            Some(Flicker::new(
+        let flicker = match (noise.b > 0.0, flicker) {
+            (false, _) => None,
+            (true, Some(filter)) => Some(Flicker::new(
                 noise.b,
-                flicker::filter_length(samples),
+                filter,
                 generator(seed, trial, Stream::BiasInstability),
-            )?)
-        } else {
-            None
+            )),
+            (true, None) => {
+                return Err(SimError::Invalid {
+                    what: "a flicker filter is needed when B is given",
+                });
+            }
         };
         let walk = (noise.k > 0.0).then(|| RandomWalk {
             step: noise.k * dt.sqrt(),

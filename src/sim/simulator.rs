@@ -3,6 +3,7 @@
 
 use super::SimError;
 use super::bandwidth::SecondOrder;
+use super::flicker::{self, FlickerFilter};
 use super::noise::RandomDrift;
 use super::scene::{Conditions, Scene, Segment, Stimulus};
 use crate::model::{Coefficients, Inputs, OutputType, Term};
@@ -56,6 +57,8 @@ pub struct Simulation {
     bandwidth: bool,
     turn_on: bool,
     harmonics: bool,
+    /// The flicker filter, planned once for every trial (when B is given).
+    flicker: Option<FlickerFilter>,
 }
 
 /// The stimulus at a few points of every segment, enough to see what it excites (the stimulus is a
@@ -250,7 +253,14 @@ impl Simulation {
             c.scale_factor_nonlinearity = 0.0;
         }
         let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
+        let samples: usize = segments.iter().map(|s| s.1).sum();
+        let flicker = if c.noise.b > 0.0 {
+            Some(FlickerFilter::new(flicker::filter_length(samples))?)
+        } else {
+            None
+        };
         Ok(Simulation {
+            flicker,
             coefficients: c,
             conditions: conditions.clone(),
             scene: scene.clone(),
@@ -301,8 +311,8 @@ impl Simulation {
         let chunk = chunk.max(1);
         let dt = 1.0 / self.sample_rate;
         let c = &self.coefficients;
-        let mut drift =
-            RandomDrift::new(&c.noise, dt, self.samples(), seed, trial).map_err(RunError::Sim)?;
+        let mut drift = RandomDrift::new(&c.noise, dt, self.flicker.as_ref(), seed, trial)
+            .map_err(RunError::Sim)?;
         let mut dr = vec![0.0; chunk];
         let mut out: Vec<Sample> = Vec::with_capacity(chunk);
         let mut global = 0usize;
@@ -321,10 +331,20 @@ impl Simulation {
             },
             ..Inputs::default()
         };
+        let sim_err = |e: crate::model::ModelError| RunError::Sim(e.into());
         for (index, (segment, n)) in self.segments.iter().enumerate() {
-            let constant = segment
-                .is_constant()
-                .then(|| segment.stimulus(0.0, &self.conditions));
+            // A constant stretch (static, constant temperature, no time-dependent terms) evaluates the
+            // model once; each sample then only adds its DR: output = (deterministic + DR)·gain.
+            let fixed =
+                (segment.is_constant() && !self.harmonics && !self.turn_on && !self.bandwidth)
+                    .then(|| {
+                        let s = segment.stimulus(0.0, &self.conditions);
+                        self.set_stimulus(&mut x, &s);
+                        c.operating_point(&x).map(|op| (s, op))
+                    })
+                    .transpose()
+                    .map_err(sim_err)?;
+            let direction = segment.direction();
             let mut i = 0usize;
             while i < *n {
                 let take = chunk.min(n - i);
@@ -332,35 +352,34 @@ impl Simulation {
                 drift.add_to(&mut dr[..take]).map_err(RunError::Sim)?;
                 out.clear();
                 for (k, random) in dr[..take].iter().enumerate() {
-                    let local = (i + k) as f64 * dt;
-                    let s = constant.unwrap_or_else(|| segment.stimulus(local, &self.conditions));
                     let time_s = (global + k) as f64 * dt;
-                    x.omega = s.omega;
-                    x.acceleration = s.acceleration;
-                    x.delta_temperature = s.temperature_c - self.conditions.reference_temperature_c;
-                    x.temperature_rate = s.temperature_rate;
-                    x.random_drift = *random;
-                    x.pickoff_angle = pickoff;
-                    if self.harmonics {
-                        pickoff += s.omega[0] * dt;
-                    }
-                    if let (true, Some(bw)) = (self.bandwidth, &c.bandwidth) {
-                        let next = segment.stimulus(local + dt, &self.conditions).omega[0];
-                        let f = filter.get_or_insert_with(|| SecondOrder::new(bw, dt, s.omega[0]));
-                        x.omega[0] = f.output();
-                        f.step(s.omega[0], next);
-                    }
-                    let mut powered = true;
-                    if let (true, Some(t)) = (self.turn_on, &c.turn_on) {
-                        powered = time_s >= t.turn_on_time;
-                        x.turn_on_drift =
-                            t.bias_step * (-(time_s - t.turn_on_time) / t.time_constant).exp();
-                    }
-                    let mut output = if powered {
-                        c.output(&x).map_err(|e| RunError::Sim(e.into()))?
-                    } else {
-                        0.0
+                    let (s, op, powered) = match &fixed {
+                        Some((s, op)) => (*s, *op, true),
+                        None => {
+                            let local = (i + k) as f64 * dt;
+                            let s = segment.stimulus(local, &self.conditions);
+                            self.set_stimulus(&mut x, &s);
+                            x.pickoff_angle = pickoff;
+                            if self.harmonics {
+                                pickoff += s.omega[0] * dt;
+                            }
+                            if let (true, Some(bw)) = (self.bandwidth, &c.bandwidth) {
+                                let next = segment.stimulus(local + dt, &self.conditions).omega[0];
+                                let f = filter
+                                    .get_or_insert_with(|| SecondOrder::new(bw, dt, s.omega[0]));
+                                x.omega[0] = f.output();
+                                f.step(s.omega[0], next);
+                            }
+                            let mut powered = true;
+                            if let (true, Some(t)) = (self.turn_on, &c.turn_on) {
+                                powered = time_s >= t.turn_on_time;
+                                x.turn_on_drift = t.bias_step
+                                    * (-(time_s - t.turn_on_time) / t.time_constant).exp();
+                            }
+                            (s, c.operating_point(&x).map_err(sim_err)?, powered)
+                        }
                     };
+                    let mut output = if powered { op.output(*random) } else { 0.0 };
                     if self.quantization == Quantization::OutputWord {
                         output = match c.output {
                             OutputType::WholeAngle { .. } => {
@@ -373,12 +392,9 @@ impl Simulation {
                             _ => output.round(),
                         };
                     }
-                    let rate = c
-                        .indicated_rate(output, &x)
-                        .map_err(|e| RunError::Sim(e.into()))?;
                     out.push(Sample {
                         time_s,
-                        rate,
+                        rate: output * op.rate_per_output,
                         output,
                         true_rate: s.omega[0],
                         table_rate: s.table_rate,
@@ -386,7 +402,7 @@ impl Simulation {
                         accel_ms2: s.acceleration[0],
                         segment: index as u32,
                         position: segment.position,
-                        direction: segment.direction(),
+                        direction,
                     });
                 }
                 sink(&out).map_err(RunError::Sink)?;
@@ -395,6 +411,13 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+
+    fn set_stimulus(&self, x: &mut Inputs, s: &Stimulus) {
+        x.omega = s.omega;
+        x.acceleration = s.acceleration;
+        x.delta_temperature = s.temperature_c - self.conditions.reference_temperature_c;
+        x.temperature_rate = s.temperature_rate;
     }
 
     /// The indicated rates (rad/s) of trial `trial` of seed `seed`.
