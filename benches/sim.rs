@@ -114,6 +114,46 @@ fn throughput(c: &mut Criterion) {
             b.iter(|| black_box(run(&sim, 0)))
         });
     }
+    // The flicker filter's length trades the plateau's τ range (m ≤ L/64) for speed.
+    for (name, noise, bias) in [
+        (
+            "B, L=2^16",
+            NoiseCoefficients {
+                b: f.b,
+                ..Default::default()
+            },
+            0.0,
+        ),
+        ("N+B+K+Q+bias, L=2^16", f.clone(), DEG / HOUR),
+    ] {
+        let sim = simulation(noise, bias, SAMPLES, 100.0)
+            .with_flicker_filter_length(1 << 16)
+            .expect("filter length");
+        g.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| black_box(run(&sim, 0)))
+        });
+    }
+    g.finish();
+}
+
+/// The floor under every noise term: one ChaCha8 stream's standard normal deviates.
+fn deviates(c: &mut Criterion) {
+    use rand_distr::{Distribution, StandardNormal};
+    let mut g = c.benchmark_group("chacha8_standard_normal_1e6");
+    g.throughput(Throughput::Elements(SAMPLES as u64));
+    g.sample_size(10);
+    g.bench_function("ziggurat", |b| {
+        b.iter(|| {
+            let mut rng =
+                cvgspec::sim::rng::generator(1, 0, cvgspec::sim::rng::Stream::AngleRandomWalk);
+            let mut acc = 0.0f64;
+            for _ in 0..SAMPLES {
+                let v: f64 = StandardNormal.sample(&mut rng);
+                acc += v;
+            }
+            black_box(acc)
+        })
+    });
     g.finish();
 }
 
@@ -207,6 +247,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let listing = args.iter().any(|a| a == "--list" || a == "--test");
     let mut c = Criterion::default().configure_from_args();
+    deviates(&mut c);
     throughput(&mut c);
     thread_scaling(&mut c);
     c.final_summary();

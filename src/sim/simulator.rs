@@ -274,6 +274,16 @@ impl Simulation {
         })
     }
 
+    /// Uses a flicker filter of `length` taps (a power of two) instead of the default (the record
+    /// length rounded up to a power of two): shorter is faster (cost ∝ log L per sample) and narrows
+    /// the τ range of the plateau to m ≤ L/64 (see [`super::flicker`]).
+    pub fn with_flicker_filter_length(mut self, length: usize) -> Result<Simulation, SimError> {
+        if self.flicker.is_some() {
+            self.flicker = Some(FlickerFilter::new(length)?);
+        }
+        Ok(self)
+    }
+
     /// The terms of 8.3 this simulation models, in the order of 8.3.
     pub fn modeled(&self) -> &[Term] {
         &self.modeled
