@@ -4,10 +4,11 @@
 //! the 32-byte key with a PCG32 stream, a documented, value-stable algorithm), with one ChaCha
 //! stream (the 64-bit nonce) per trial and noise term: `stream = trial·64 + term`. Each term draws
 //! only from its own stream, in sample order, so a record is the same for any chunk size and any
-//! number of threads, and on any platform: ChaCha is integer arithmetic and the normal deviates come
-//! from rand_distr's ziggurat `StandardNormal`, whose tables are constants and whose only
-//! transcendental calls (`ln`, `exp` in the rare tail and wedge steps) are correctly rounded
-//! on the platforms Rust's std targets in practice.
+//! number of threads. Across platforms: ChaCha is integer arithmetic, and the normal deviates come
+//! from rand_distr's ziggurat `StandardNormal`, whose tables are constants and whose only calls to
+//! the platform's `ln`/`exp` are in its rare tail and wedge steps; a libm that rounds those
+//! differently in the last bit would change those few deviates, and the bit-exact pins in
+//! `tests/sim_noise.rs` would catch it.
 
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;

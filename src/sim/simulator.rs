@@ -61,9 +61,9 @@ pub struct Simulation {
     flicker: Option<FlickerFilter>,
 }
 
-/// The stimulus at a few points of every segment, enough to see what it excites (the stimulus is a
-/// sinusoid of the table angle at most, so five points a quarter-segment apart see every non-zero
-/// component unless it vanishes at all of them, which a constant or single-turn motion cannot do).
+/// The stimulus at five points of every segment (at 13 %, 32 %, 51 %, 70 % and 89 % of it), enough
+/// to see what it excites: each component is a constant plus sinusoids of the table angle, and five
+/// unevenly spaced points of a turn cannot all fall on its zeros unless the component is zero.
 fn probes(segments: &[(Segment, usize)], conditions: &Conditions) -> Vec<Stimulus> {
     let mut out = Vec::new();
     for (s, _) in segments {
