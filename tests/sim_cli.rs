@@ -238,4 +238,8 @@ fn eval_worst_case_over_ranges() {
     // Error = DF + DT·ΔT, largest at ΔT = 60 K (85 °C): 1 + 0.6 = 1.6 deg/h.
     let e = v["worst_case"]["error"]["value"].as_f64().unwrap();
     assert!((e - 1.6).abs() < 1e-12, "{e}");
+    let corner = &v["worst_case"]["corner"][0];
+    assert_eq!(corner["input"], "ΔT");
+    assert_eq!(corner["unit"], "K");
+    assert!((corner["value"].as_f64().unwrap() - 60.0).abs() < 1e-9);
 }

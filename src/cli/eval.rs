@@ -196,7 +196,10 @@ fn report(c: &Coefficients, e: &Evaluation, wc: Option<&WorstCase>, unit: &Unit)
         let corner: Vec<Value> = w
             .corner
             .iter()
-            .map(|(v, x)| json!({"input": v.name(), "value_si": x}))
+            .map(|(v, x)| {
+                let (value, unit) = corner_value(*v, *x, unit);
+                json!({"input": v.name(), "value": value, "unit": unit})
+            })
             .collect();
         r["worst_case"] = json!({
             "error": value(unit.from_si(w.error), unit.canonical()),
@@ -204,6 +207,19 @@ fn report(c: &Coefficients, e: &Evaluation, wc: Option<&WorstCase>, unit: &Unit)
         });
     }
     r
+}
+
+/// A corner coordinate in a readable unit: rates in the report's unit, ΔT in K, the rest in SI.
+fn corner_value(v: Variable, x: f64, rate_unit: &Unit) -> (f64, String) {
+    match v {
+        Variable::Rate(_) => (rate_unit.from_si(x), rate_unit.canonical().to_string()),
+        Variable::DeltaTemperature => (x, "K".to_string()),
+        Variable::TemperatureGradient => (x, "K/m".to_string()),
+        Variable::TemperatureRate => (x, "K/s".to_string()),
+        Variable::Acceleration(_) => (x, "m/s^2".to_string()),
+        Variable::SupplyVoltage => (x, "V".to_string()),
+        _ => (x, "(m/s^2)^2/Hz".to_string()),
+    }
 }
 
 fn human(r: &Value) -> String {
@@ -226,14 +242,7 @@ fn human(r: &Value) -> String {
     if let Some(w) = r.get("worst_case") {
         s += &format!("worst-case error {}\n  at", q(&w["error"]));
         for c in w["corner"].as_array().into_iter().flatten() {
-            s += &format!(
-                " {}={} (SI)",
-                c["input"].as_str().unwrap_or(""),
-                c["value_si"]
-                    .as_f64()
-                    .map(|x| format_sig(x, 6))
-                    .unwrap_or_default()
-            );
+            s += &format!(" {}={}", c["input"].as_str().unwrap_or(""), q(c));
         }
         s += "\n";
     }
