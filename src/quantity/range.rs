@@ -1,12 +1,13 @@
 //! A range of values: "-40 .. 85 degC", "-40 to 85 degC", "±490 deg/s" (symmetric).
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::QuantityError;
 use super::number::Number;
 use super::unit::Unit;
-use super::value::{self, Quantity};
+use super::value::{self, Explicit, Quantity};
 
 /// A closed range `low .. high`; a missing unit on one end is the other end's.
 #[derive(Clone, Debug, PartialEq)]
@@ -177,7 +178,15 @@ impl fmt::Display for Range {
         if self.low.unit == self.high.unit {
             write!(f, "{} .. {}", self.low.number, self.high)
         } else {
-            write!(f, "{} .. {}", self.low, self.high)
+            write!(f, "{} .. {}", Explicit(&self.low), Explicit(&self.high))
         }
+    }
+}
+
+impl FromStr for Range {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Range, QuantityError> {
+        Range::parse(s)
     }
 }

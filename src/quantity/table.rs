@@ -51,6 +51,18 @@ const fn atom(
     }
 }
 
+impl Atom {
+    /// The typographic spelling: the first non-ASCII alias ("°", "µrad", "°C", "Ω"), else the
+    /// canonical one.
+    pub fn unicode(&self) -> &'static str {
+        self.aliases
+            .iter()
+            .find(|a| !a.is_ascii())
+            .copied()
+            .unwrap_or(self.canonical)
+    }
+}
+
 /// Standard gravity, 3rd CGPM (1901).
 pub(crate) const STANDARD_GRAVITY: f64 = 9.80665;
 /// One gram in kilograms.
@@ -120,6 +132,7 @@ pub(crate) static ATOMS: &[Atom] = &[
     atom("A", &[], 1.0, D::CURRENT),
     atom("mA", &[], 1e-3, D::CURRENT),
     atom("uA", &["µA", "μA"], 1e-6, D::CURRENT),
+    atom("nA", &[], 1e-9, D::CURRENT),
     atom("V", &["volt", "volts"], 1.0, D::VOLTAGE),
     atom("kV", &[], 1e3, D::VOLTAGE),
     atom("mV", &[], 1e-3, D::VOLTAGE),

@@ -5,13 +5,14 @@
 //! of IEEE 1431-2004 5.3.2, "[(°/s)/V, …] ± [ppm, %, …]".
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::QuantityError;
 use super::number::Number;
 use super::range::strip_plus_minus;
 use super::unit::Unit;
-use super::value::{self, Quantity};
+use super::value::{self, Explicit, Quantity};
 
 /// Nominal, plus and minus half-widths (both non-negative; `minus` is the size below nominal).
 #[derive(Clone, Debug, PartialEq)]
@@ -79,18 +80,24 @@ impl Tolerance {
         } else {
             minus_unit
         };
-        let nominal_unit_text = if nominal_unit_text.is_empty() {
-            plus_unit
-        } else {
-            nominal_unit_text
-        };
-        let nominal_whole = &t[..t.len() - operator.len()];
+        let nominal_whole = t[..t.len() - operator.len()].trim();
         let nominal_unit = match expected {
+            Some(d) if nominal_unit_text.is_empty() => {
+                // Inherited from the tolerance; a relative tolerance (ppm, %) gives no unit to inherit.
+                value::unit_for(plus_unit, d, nominal_whole).map_err(|e| match e {
+                    QuantityError::WrongDimension { .. } => QuantityError::MissingUnit {
+                        found: nominal_whole.to_string(),
+                        expected: d,
+                    },
+                    other => other,
+                })?
+            }
             Some(d) => value::unit_for(nominal_unit_text, d, nominal_whole)?,
+            None if nominal_unit_text.is_empty() => parse_unit(plus_unit)?,
             None => parse_unit(nominal_unit_text)?,
         };
-        let plus = tolerance_unit(plus_unit, &nominal_unit, expected, t)?;
-        let minus = tolerance_unit(minus_unit, &nominal_unit, expected, t)?;
+        let plus = tolerance_unit(plus_unit, &nominal_unit, expected, plus_text.trim())?;
+        let minus = tolerance_unit(minus_unit, &nominal_unit, expected, minus_text.trim())?;
         Self::from_quantities(
             Quantity {
                 number: nominal_number,
@@ -253,9 +260,16 @@ fn check_tolerance_dimension(
     nominal: &Unit,
     found: &str,
 ) -> Result<(), QuantityError> {
-    let relative_ok = !nominal.is_absolute_temperature();
-    if tolerance == nominal.dimension() || (relative_ok && is_relative(tolerance, nominal)) {
+    if tolerance == nominal.dimension() {
         Ok(())
+    } else if is_relative(tolerance, nominal) {
+        if nominal.is_absolute_temperature() {
+            Err(QuantityError::RelativeTemperatureTolerance {
+                found: found.to_string(),
+            })
+        } else {
+            Ok(())
+        }
     } else {
         Err(QuantityError::WrongDimension {
             found: found.to_string(),
@@ -274,17 +288,17 @@ fn parse_unit(text: &str) -> Result<Unit, QuantityError> {
 }
 
 /// The tolerance's unit from its text: of the nominal's dimension where one is expected (so "g"
-/// resolves like the nominal's), else as written.
+/// resolves like the nominal's), else as written. `part` is the half-width's text, for messages.
 fn tolerance_unit(
     text: &str,
     nominal: &Unit,
     expected: Option<Dimension>,
-    whole: &str,
+    part: &str,
 ) -> Result<Unit, QuantityError> {
     if text.is_empty() {
         return Ok(nominal.clone());
     }
-    tolerance_unit_of(text, nominal, expected, whole)
+    tolerance_unit_of(text, nominal, expected, part)
 }
 
 fn tolerance_unit_of(
@@ -323,8 +337,22 @@ impl fmt::Display for Tolerance {
                 "{} +{}/-{}",
                 self.nominal.number, self.plus.number, self.minus
             ),
-            (false, true) => write!(f, "{} ± {}", self.nominal, self.plus),
-            (false, false) => write!(f, "{} +{}/-{}", self.nominal, self.plus, self.minus),
+            (false, true) => write!(f, "{} ± {}", Explicit(&self.nominal), Explicit(&self.plus)),
+            (false, false) => write!(
+                f,
+                "{} +{}/-{}",
+                Explicit(&self.nominal),
+                Explicit(&self.plus),
+                Explicit(&self.minus)
+            ),
         }
+    }
+}
+
+impl FromStr for Tolerance {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Tolerance, QuantityError> {
+        Tolerance::parse(s)
     }
 }

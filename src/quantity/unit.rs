@@ -2,16 +2,18 @@
 //! and its dimension.
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::UnitError;
-use super::expr;
 use super::table::CELSIUS_OFFSET;
+use super::{eval, expr, print};
 
 /// A unit, as the writer wrote it (canonical spelling) with what is needed to compute in SI.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unit {
     canonical: String,
+    unicode: String,
     factor: f64,
     offset: f64,
     dimension: Dimension,
@@ -34,7 +36,7 @@ impl Unit {
         if unit.dimension == expected {
             return Ok(unit);
         }
-        if expr::uses_g(&node)
+        if eval::uses_g(&node)
             && let Ok(gram) = Self::from_node(&node, s, true)
             && gram.dimension == expected
         {
@@ -48,11 +50,12 @@ impl Unit {
     }
 
     fn from_node(node: &expr::Node, text: &str, gram: bool) -> Result<Unit, UnitError> {
-        let (factor, dimension) = expr::evaluate(node, text, gram)?;
+        let (factor, dimension) = eval::evaluate(node, text, gram)?;
         Ok(Unit {
-            canonical: expr::canonical(node),
+            canonical: print::canonical(node),
+            unicode: print::unicode(node),
             factor,
-            offset: if expr::is_celsius_alone(node) {
+            offset: if eval::is_celsius_alone(node) {
                 CELSIUS_OFFSET
             } else {
                 0.0
@@ -65,6 +68,7 @@ impl Unit {
     pub fn one() -> Unit {
         Unit {
             canonical: "1".to_string(),
+            unicode: "1".to_string(),
             factor: 1.0,
             offset: 0.0,
             dimension: Dimension::DIMENSIONLESS,
@@ -72,8 +76,16 @@ impl Unit {
     }
 
     /// The canonical ASCII spelling: "deg/s", "deg/sqrt(h)", "(deg/h)/sqrt(Hz)", "degC", "ppm", "%".
+    /// The gram and standard gravity are both spelled "g": read a canonical spelling back with
+    /// [`Unit::parse_for`] and the dimension to get the same unit.
     pub fn canonical(&self) -> &str {
         &self.canonical
+    }
+
+    /// The unit in typographic notation, for rendered documents: "°/√h", "(°/h)/√Hz", "m/s²", "µrad".
+    /// Parsing it gives a unit of the same factor and dimension.
+    pub fn unicode(&self) -> &str {
+        &self.unicode
     }
 
     pub fn dimension(&self) -> Dimension {
@@ -96,6 +108,17 @@ impl Unit {
         self.factor
     }
 
+    /// Whether `other` is the same unit however it was written ("deg/s/V" and "(°/s)/V", "(deg/h)/g"
+    /// and "deg/(h*g)"): same dimension, same offset, and factors equal to 1e-12 relative. The
+    /// tolerance covers the rounding of a few dozen multiplications and divisions (each at most half
+    /// an ulp, 1.1e-16) while distinct units of one dimension in the table differ by far more (mbar
+    /// and hPa are one unit; the closest distinct pair, atm and bar, differ by 1.3e-2).
+    pub fn same_as(&self, other: &Unit) -> bool {
+        self.dimension == other.dimension
+            && self.offset == other.offset
+            && (self.factor - other.factor).abs() <= 1e-12 * self.factor.max(other.factor)
+    }
+
     /// Whether this is an absolute temperature on the Celsius scale (degC alone).
     pub fn is_absolute_temperature(&self) -> bool {
         self.offset != 0.0
@@ -110,5 +133,13 @@ impl Unit {
 impl fmt::Display for Unit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.canonical)
+    }
+}
+
+impl FromStr for Unit {
+    type Err = UnitError;
+
+    fn from_str(s: &str) -> Result<Unit, UnitError> {
+        Unit::parse(s)
     }
 }

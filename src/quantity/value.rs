@@ -1,6 +1,7 @@
 //! A quantity: a number in the writer's unit, computed with in SI.
 
 use std::fmt;
+use std::str::FromStr;
 
 use super::dimension::Dimension;
 use super::error::{QuantityError, UnitError};
@@ -46,6 +47,17 @@ impl Quantity {
         })
     }
 
+    /// The mapping form with the number as the writer wrote it (a YAML scalar's text, so "0.30" keeps
+    /// its digits): `Number::parse` the text, then this checks the unit against `expected`.
+    pub fn from_number_for(
+        number: Number,
+        unit: &str,
+        expected: Dimension,
+    ) -> Result<Quantity, QuantityError> {
+        let unit = unit_for(unit, expected, &format!("{} {unit}", number.text))?;
+        Ok(Quantity { number, unit })
+    }
+
     /// Like [`Quantity::from_parts`], and the quantity must be of dimension `expected`.
     pub fn from_parts_for(
         value: f64,
@@ -89,6 +101,19 @@ impl Quantity {
     pub fn dimension(&self) -> Dimension {
         self.unit.dimension()
     }
+
+    /// The same quantity expressed in `unit` (through SI; absolute for degC), or a
+    /// [`QuantityError::WrongDimension`] when `unit` measures something else.
+    pub fn to_unit(&self, unit: &Unit) -> Result<Quantity, QuantityError> {
+        if unit.dimension() != self.dimension() {
+            return Err(QuantityError::WrongDimension {
+                found: self.to_string(),
+                found_dimension: self.dimension(),
+                expected: unit.dimension(),
+            });
+        }
+        Ok(Quantity::from_si(self.si(), unit.clone()))
+    }
 }
 
 impl fmt::Display for Quantity {
@@ -99,6 +124,16 @@ impl fmt::Display for Quantity {
         } else {
             write!(f, "{} {}", self.number, self.unit)
         }
+    }
+}
+
+/// Writes a quantity with its unit always spelled out, "1" included, for compound texts (ranges,
+/// tolerances) where a bare number would take its unit from the other parts when read back.
+pub(crate) struct Explicit<'a>(pub &'a Quantity);
+
+impl fmt::Display for Explicit<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} {}", self.0.number, self.0.unit)
     }
 }
 
@@ -171,4 +206,12 @@ pub(crate) fn unit_for(
         },
         other => QuantityError::Unit(other),
     })
+}
+
+impl FromStr for Quantity {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Quantity, QuantityError> {
+        Quantity::parse(s)
+    }
 }
