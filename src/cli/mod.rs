@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod analyze;
 mod eval;
 mod simulate;
 
@@ -20,6 +21,8 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Reduce gyro test data (12.9.4, 12.11.4, 12.12.4).
+    Analyze(analyze::AnalyzeArgs),
     /// Simulate a gyro record: the 8.3 model equation in a Part II test scene.
     Simulate(Box<simulate::SimulateArgs>),
     /// Evaluate the 8.3 model equation: output, each term, and the worst case over ranges.
@@ -42,6 +45,7 @@ pub fn main() -> ExitCode {
         }
     };
     match cli.command {
+        Command::Analyze(args) => analyze::run(args),
         Command::Simulate(args) => simulate::run(*args),
         Command::Eval(args) => eval::run(*args),
     }
