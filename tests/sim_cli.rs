@@ -243,3 +243,41 @@ fn eval_worst_case_over_ranges() {
     assert_eq!(corner["unit"], "K");
     assert!((corner["value"].as_f64().unwrap() - 60.0).abs() < 1e-9);
 }
+
+#[test]
+fn a_simulated_record_reads_back_through_analyze() {
+    // simulate → file → analyze allan: the fitted N of white rate noise (N = 0.15 deg/sqrt(h),
+    // 360 000 samples) must come back. Its short-τ Allan points have EDF ~ 10⁵, a relative standard
+    // error of ~0.3 % in deviation; 2 % is a > 5σ bound.
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("drift.csv").to_string_lossy().into_owned();
+    let out = cvgspec(&[
+        "simulate",
+        "--noise",
+        "N=0.15 deg/sqrt(h)",
+        "--sample-rate",
+        "100",
+        "--duration",
+        "1h",
+        "--seed",
+        "3",
+        "-o",
+        &p,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = cvgspec(&["analyze", "allan", &p, "--format", "json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["samples"], 360_000);
+    assert_eq!(v["fit"]["N"]["unit"], "deg/sqrt(h)");
+    let n = v["fit"]["N"]["value"].as_f64().unwrap();
+    assert!((n / 0.15 - 1.0).abs() < 0.02, "N = {n}");
+}
