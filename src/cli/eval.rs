@@ -10,7 +10,8 @@ use super::simulate::quantity;
 use super::{EXIT_FINDINGS, EXIT_USAGE};
 use crate::model::text;
 use crate::model::{
-    Coefficients, EnvironmentRange, Evaluation, OutputType, Variable, WorstCase, worst_case,
+    Coefficients, EnvironmentRange, Evaluation, ModelError, OutputType, Variable, WorstCase,
+    worst_case,
 };
 use crate::quantity::{Dimension, Range, Unit, format_sig};
 
@@ -279,7 +280,14 @@ pub fn run(a: EvalArgs) -> ExitCode {
         Ok(v) => v,
         Err(err) => {
             eprintln!("error: {err}");
-            return ExitCode::from(EXIT_FINDINGS);
+            // A missing input (Vp of a ratiometric output) is an incomplete command line; anything
+            // else (a collapsed scale factor, a non-monotonic inverse) is a finding about the model.
+            let code = if matches!(err, ModelError::Missing { .. }) {
+                EXIT_USAGE
+            } else {
+                EXIT_FINDINGS
+            };
+            return ExitCode::from(code);
         }
     };
     let r = report(&c, &e, wc.as_ref(), &unit);
