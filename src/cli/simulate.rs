@@ -504,6 +504,8 @@ pub(super) fn write_atomically(
 
 enum Failure {
     Usage(String),
+    /// Writing the record failed.
+    Io(io::Error),
     Findings(String),
 }
 
@@ -515,36 +517,33 @@ fn write_record(
 ) -> Result<(), Failure> {
     let columns = Columns::of(sim.scene(), &sim.coefficients().output);
     let format = a.output_format;
-    let io_error = |e: io::Error| e.to_string();
     if format == OutputFormat::Csv {
-        writeln!(out, "{}", columns.header()).map_err(|e| Failure::Usage(e.to_string()))?;
+        writeln!(out, "{}", columns.header()).map_err(Failure::Io)?;
     }
-    let result = sim.run(a.seed, a.trial, 8192, |chunk| -> Result<(), String> {
+    let result = sim.run(a.seed, a.trial, 8192, |chunk| -> io::Result<()> {
         match format {
             OutputFormat::Csv => {
                 for s in chunk {
-                    columns.row(s, unit, out).map_err(io_error)?;
+                    columns.row(s, unit, out)?;
                 }
             }
             OutputFormat::F64le => {
                 for s in chunk {
-                    out.write_all(&unit.from_si(s.rate).to_le_bytes())
-                        .map_err(io_error)?;
+                    out.write_all(&unit.from_si(s.rate).to_le_bytes())?;
                 }
             }
             OutputFormat::F32le => {
                 for s in chunk {
-                    out.write_all(&(unit.from_si(s.rate) as f32).to_le_bytes())
-                        .map_err(io_error)?;
+                    out.write_all(&(unit.from_si(s.rate) as f32).to_le_bytes())?;
                 }
             }
         }
         Ok(())
     });
     match result {
-        Ok(()) => out.flush().map_err(|e| Failure::Usage(e.to_string())),
+        Ok(()) => out.flush().map_err(Failure::Io),
         Err(RunError::Sim(e)) => Err(Failure::Findings(e.to_string())),
-        Err(RunError::Sink(e)) => Err(Failure::Usage(e)),
+        Err(RunError::Sink(e)) => Err(Failure::Io(e)),
     }
 }
 
@@ -622,6 +621,7 @@ pub fn run(args: SimulateArgs) -> ExitCode {
                 write_record(&sim, &a, &unit, w).map_err(|f| {
                     let m = match &f {
                         Failure::Usage(m) | Failure::Findings(m) => m.clone(),
+                        Failure::Io(e) => format!("cannot write {}: {e}", path.display()),
                     };
                     failure = Some(f);
                     m
@@ -632,8 +632,8 @@ pub fn run(args: SimulateArgs) -> ExitCode {
                     println!("wrote {}: {summary}", path.display());
                     Ok(())
                 }
-                (Err(_), Some(f)) => Err(f),
-                (Err(m), None) => Err(Failure::Usage(m)),
+                (Err(m), Some(Failure::Findings(_))) => Err(Failure::Findings(m)),
+                (Err(m), _) => Err(Failure::Usage(m)),
             }
         }
         None => {
@@ -642,7 +642,7 @@ pub fn run(args: SimulateArgs) -> ExitCode {
             let mut lock = BufWriter::new(stdout.lock());
             match write_record(&sim, &a, &unit, &mut lock) {
                 // A closed pipe (`| head`) is not an error.
-                Err(Failure::Usage(m)) if m.contains("Broken pipe") => Ok(()),
+                Err(Failure::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
                 other => other,
             }
         }
@@ -651,6 +651,10 @@ pub fn run(args: SimulateArgs) -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Usage(m)) => {
             eprintln!("error: {m}");
+            ExitCode::from(EXIT_USAGE)
+        }
+        Err(Failure::Io(e)) => {
+            eprintln!("error: cannot write the record: {e}");
             ExitCode::from(EXIT_USAGE)
         }
         Err(Failure::Findings(m)) => {
