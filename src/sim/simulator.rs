@@ -8,6 +8,9 @@ use super::noise::RandomDrift;
 use super::scene::{Conditions, Scene, Segment, Stimulus};
 use crate::model::{Coefficients, Inputs, OutputType, Term};
 
+/// Most samples one record may have (2^40: about 3.5 years at 10 kHz).
+pub const MAX_SAMPLES: usize = 1 << 40;
+
 /// How quantization enters a simulated record.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Quantization {
@@ -112,10 +115,24 @@ impl Simulation {
             .segments(conditions)?
             .into_iter()
             .map(|s| {
-                let n = (s.duration * sample_rate).round() as usize;
+                let n = (s.duration * sample_rate).round();
                 (s, n)
             })
-            .collect();
+            .map(|(s, n)| {
+                if n.is_finite() && n <= MAX_SAMPLES as f64 {
+                    Ok((s, n as usize))
+                } else {
+                    Err(SimError::Invalid {
+                        what: "a record may have at most 2^40 samples (duration × sample rate)",
+                    })
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        if segments.iter().map(|s| s.1).sum::<usize>() > MAX_SAMPLES {
+            return Err(SimError::Invalid {
+                what: "a record may have at most 2^40 samples (duration × sample rate)",
+            });
+        }
         if segments.iter().all(|s| s.1 == 0) {
             return Err(SimError::Empty);
         }
@@ -432,7 +449,7 @@ impl Simulation {
 
     /// The indicated rates (rad/s) of trial `trial` of seed `seed`.
     pub fn rates(&self, seed: u64, trial: u64) -> Result<Vec<f64>, SimError> {
-        let mut rates = Vec::with_capacity(self.samples());
+        let mut rates = Vec::new();
         self.run(seed, trial, 4096, |chunk| {
             rates.extend(chunk.iter().map(|s| s.rate));
             Ok::<(), std::convert::Infallible>(())
