@@ -3,9 +3,13 @@
 
 use super::SimError;
 use super::bandwidth::SecondOrder;
+use super::flicker::{self, FlickerFilter};
 use super::noise::RandomDrift;
 use super::scene::{Conditions, Scene, Segment, Stimulus};
 use crate::model::{Coefficients, Inputs, OutputType, Term};
+
+/// Most samples one record may have (2^40: about 3.5 years at 10 kHz).
+pub const MAX_SAMPLES: usize = 1 << 40;
 
 /// How quantization enters a simulated record.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,11 +60,13 @@ pub struct Simulation {
     bandwidth: bool,
     turn_on: bool,
     harmonics: bool,
+    /// The flicker filter, planned once for every trial (when B is given).
+    flicker: Option<FlickerFilter>,
 }
 
-/// The stimulus at a few points of every segment, enough to see what it excites (the stimulus is a
-/// sinusoid of the table angle at most, so five points a quarter-segment apart see every non-zero
-/// component unless it vanishes at all of them, which a constant or single-turn motion cannot do).
+/// The stimulus at five points of every segment (at 13 %, 32 %, 51 %, 70 % and 89 % of it), enough
+/// to see what it excites: each component is a constant plus sinusoids of the table angle, and five
+/// unevenly spaced points of a turn cannot all fall on its zeros unless the component is zero.
 fn probes(segments: &[(Segment, usize)], conditions: &Conditions) -> Vec<Stimulus> {
     let mut out = Vec::new();
     for (s, _) in segments {
@@ -109,10 +115,24 @@ impl Simulation {
             .segments(conditions)?
             .into_iter()
             .map(|s| {
-                let n = (s.duration * sample_rate).round() as usize;
+                let n = (s.duration * sample_rate).round();
                 (s, n)
             })
-            .collect();
+            .map(|(s, n)| {
+                if n.is_finite() && n <= MAX_SAMPLES as f64 {
+                    Ok((s, n as usize))
+                } else {
+                    Err(SimError::Invalid {
+                        what: "a record may have at most 2^40 samples (duration × sample rate)",
+                    })
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        if segments.iter().map(|s| s.1).sum::<usize>() > MAX_SAMPLES {
+            return Err(SimError::Invalid {
+                what: "a record may have at most 2^40 samples (duration × sample rate)",
+            });
+        }
         if segments.iter().all(|s| s.1 == 0) {
             return Err(SimError::Empty);
         }
@@ -250,7 +270,14 @@ impl Simulation {
             c.scale_factor_nonlinearity = 0.0;
         }
         let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
+        let samples: usize = segments.iter().map(|s| s.1).sum();
+        let flicker = if c.noise.b > 0.0 {
+            Some(FlickerFilter::new(flicker::filter_length(samples))?)
+        } else {
+            None
+        };
         Ok(Simulation {
+            flicker,
             coefficients: c,
             conditions: conditions.clone(),
             scene: scene.clone(),
@@ -262,6 +289,16 @@ impl Simulation {
             turn_on,
             harmonics,
         })
+    }
+
+    /// Uses a flicker filter of `length` taps (a power of two) instead of the default (the record
+    /// length rounded up to a power of two): shorter is faster (cost ∝ log L per sample) and narrows
+    /// the τ range of the plateau to m ≤ L/64 (see [`super::flicker`]).
+    pub fn with_flicker_filter_length(mut self, length: usize) -> Result<Simulation, SimError> {
+        if self.flicker.is_some() {
+            self.flicker = Some(FlickerFilter::new(length)?);
+        }
+        Ok(self)
     }
 
     /// The terms of 8.3 this simulation models, in the order of 8.3.
@@ -301,8 +338,8 @@ impl Simulation {
         let chunk = chunk.max(1);
         let dt = 1.0 / self.sample_rate;
         let c = &self.coefficients;
-        let mut drift =
-            RandomDrift::new(&c.noise, dt, self.samples(), seed, trial).map_err(RunError::Sim)?;
+        let mut drift = RandomDrift::new(&c.noise, dt, self.flicker.as_ref(), seed, trial)
+            .map_err(RunError::Sim)?;
         let mut dr = vec![0.0; chunk];
         let mut out: Vec<Sample> = Vec::with_capacity(chunk);
         let mut global = 0usize;
@@ -321,10 +358,20 @@ impl Simulation {
             },
             ..Inputs::default()
         };
+        let sim_err = |e: crate::model::ModelError| RunError::Sim(e.into());
         for (index, (segment, n)) in self.segments.iter().enumerate() {
-            let constant = segment
-                .is_constant()
-                .then(|| segment.stimulus(0.0, &self.conditions));
+            // A constant stretch (static, constant temperature, no time-dependent terms) evaluates the
+            // model once; each sample then only adds its DR: output = (deterministic + DR)·gain.
+            let fixed =
+                (segment.is_constant() && !self.harmonics && !self.turn_on && !self.bandwidth)
+                    .then(|| {
+                        let s = segment.stimulus(0.0, &self.conditions);
+                        self.set_stimulus(&mut x, &s);
+                        c.operating_point(&x).map(|op| (s, op))
+                    })
+                    .transpose()
+                    .map_err(sim_err)?;
+            let direction = segment.direction();
             let mut i = 0usize;
             while i < *n {
                 let take = chunk.min(n - i);
@@ -332,35 +379,34 @@ impl Simulation {
                 drift.add_to(&mut dr[..take]).map_err(RunError::Sim)?;
                 out.clear();
                 for (k, random) in dr[..take].iter().enumerate() {
-                    let local = (i + k) as f64 * dt;
-                    let s = constant.unwrap_or_else(|| segment.stimulus(local, &self.conditions));
                     let time_s = (global + k) as f64 * dt;
-                    x.omega = s.omega;
-                    x.acceleration = s.acceleration;
-                    x.delta_temperature = s.temperature_c - self.conditions.reference_temperature_c;
-                    x.temperature_rate = s.temperature_rate;
-                    x.random_drift = *random;
-                    x.pickoff_angle = pickoff;
-                    if self.harmonics {
-                        pickoff += s.omega[0] * dt;
-                    }
-                    if let (true, Some(bw)) = (self.bandwidth, &c.bandwidth) {
-                        let next = segment.stimulus(local + dt, &self.conditions).omega[0];
-                        let f = filter.get_or_insert_with(|| SecondOrder::new(bw, dt, s.omega[0]));
-                        x.omega[0] = f.output();
-                        f.step(s.omega[0], next);
-                    }
-                    let mut powered = true;
-                    if let (true, Some(t)) = (self.turn_on, &c.turn_on) {
-                        powered = time_s >= t.turn_on_time;
-                        x.turn_on_drift =
-                            t.bias_step * (-(time_s - t.turn_on_time) / t.time_constant).exp();
-                    }
-                    let mut output = if powered {
-                        c.output(&x).map_err(|e| RunError::Sim(e.into()))?
-                    } else {
-                        0.0
+                    let (s, op, powered) = match &fixed {
+                        Some((s, op)) => (*s, *op, true),
+                        None => {
+                            let local = (i + k) as f64 * dt;
+                            let s = segment.stimulus(local, &self.conditions);
+                            self.set_stimulus(&mut x, &s);
+                            x.pickoff_angle = pickoff;
+                            if self.harmonics {
+                                pickoff += s.omega[0] * dt;
+                            }
+                            if let (true, Some(bw)) = (self.bandwidth, &c.bandwidth) {
+                                let next = segment.stimulus(local + dt, &self.conditions).omega[0];
+                                let f = filter
+                                    .get_or_insert_with(|| SecondOrder::new(bw, dt, s.omega[0]));
+                                x.omega[0] = f.output();
+                                f.step(s.omega[0], next);
+                            }
+                            let mut powered = true;
+                            if let (true, Some(t)) = (self.turn_on, &c.turn_on) {
+                                powered = time_s >= t.turn_on_time;
+                                x.turn_on_drift = t.bias_step
+                                    * (-(time_s - t.turn_on_time) / t.time_constant).exp();
+                            }
+                            (s, c.operating_point(&x).map_err(sim_err)?, powered)
+                        }
                     };
+                    let mut output = if powered { op.output(*random) } else { 0.0 };
                     if self.quantization == Quantization::OutputWord {
                         output = match c.output {
                             OutputType::WholeAngle { .. } => {
@@ -373,12 +419,9 @@ impl Simulation {
                             _ => output.round(),
                         };
                     }
-                    let rate = c
-                        .indicated_rate(output, &x)
-                        .map_err(|e| RunError::Sim(e.into()))?;
                     out.push(Sample {
                         time_s,
-                        rate,
+                        rate: output * op.rate_per_output,
                         output,
                         true_rate: s.omega[0],
                         table_rate: s.table_rate,
@@ -386,7 +429,7 @@ impl Simulation {
                         accel_ms2: s.acceleration[0],
                         segment: index as u32,
                         position: segment.position,
-                        direction: segment.direction(),
+                        direction,
                     });
                 }
                 sink(&out).map_err(RunError::Sink)?;
@@ -397,9 +440,16 @@ impl Simulation {
         Ok(())
     }
 
+    fn set_stimulus(&self, x: &mut Inputs, s: &Stimulus) {
+        x.omega = s.omega;
+        x.acceleration = s.acceleration;
+        x.delta_temperature = s.temperature_c - self.conditions.reference_temperature_c;
+        x.temperature_rate = s.temperature_rate;
+    }
+
     /// The indicated rates (rad/s) of trial `trial` of seed `seed`.
     pub fn rates(&self, seed: u64, trial: u64) -> Result<Vec<f64>, SimError> {
-        let mut rates = Vec::with_capacity(self.samples());
+        let mut rates = Vec::new();
         self.run(seed, trial, 4096, |chunk| {
             rates.extend(chunk.iter().map(|s| s.rate));
             Ok::<(), std::convert::Infallible>(())

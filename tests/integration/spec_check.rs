@@ -20,7 +20,10 @@ fn codes(v: &Value) -> Vec<String> {
 
 #[test]
 fn there_are_three_examples_of_different_mode_and_output() {
-    assert!(examples().len() >= 3, "at least three examples in examples/");
+    assert!(
+        examples().len() >= 3,
+        "at least three examples in examples/"
+    );
 }
 
 #[test]
