@@ -93,8 +93,9 @@ struct RunArgs {
     #[arg(long, default_value = "0")]
     kr: String,
     /// Sample rate: "100" or "100Hz"; for whole-angle outputs also the data rate (Δt = 1/rate).
+    /// Required (optional only to clap, so that `simulate resonator` does not need it).
     #[arg(long)]
-    sample_rate: String,
+    sample_rate: Option<String>,
     /// Record duration of a drift run or turn-on record: "7200", "7200s" or "2h".
     #[arg(long)]
     duration: Option<String>,
@@ -582,7 +583,11 @@ pub fn run(args: SimulateArgs) -> ExitCode {
     }
     let a = args.run;
     let prepared = (|| -> Result<(Simulation, Unit), Usage> {
-        let sample_rate = si("sample-rate", &a.sample_rate, Dimension::FREQUENCY, "Hz")?;
+        let rate_text = a
+            .sample_rate
+            .as_deref()
+            .ok_or_else(|| Usage("--sample-rate is required".to_owned()))?;
+        let sample_rate = si("sample-rate", rate_text, Dimension::FREQUENCY, "Hz")?;
         let c = coefficients(&a, sample_rate)?;
         let unit = Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE)
             .map_err(|e| Usage(format!("--unit: {e}")))?;

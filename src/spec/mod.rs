@@ -158,6 +158,14 @@ impl Spec {
         self.clauses.get(clause).is_some_and(|c| c.applicable)
     }
 
+    /// The 8.3 equation form of the document's mode and output (`gyro.mode`, `gyro.output`); an
+    /// output stated without a mode is taken as not whole-angle.
+    pub fn equation_form(&self) -> Option<&'static crate::standard::ModelForm> {
+        let output = self.text_at("gyro.output")?;
+        let mode = self.text_at("gyro.mode").unwrap_or("");
+        crate::standard::catalog().equation_form(mode, output)
+    }
+
     /// The text of a choice or text blank at a concrete path ("gyro.mode").
     pub fn text_at(&self, path: &str) -> Option<&str> {
         self.value_at(path).and_then(|f| f.value.as_text())

@@ -317,6 +317,21 @@ impl Catalog {
             .and_then(|p| self.clause(p))
     }
 
+    /// The 8.3 model equation form for an operating mode and an output type (the `gyro.mode` and
+    /// `gyro.output` choices). Whole-angle mode always takes the whole-angle form. Otherwise the
+    /// output decides; an incremental-angle (pulse) output also takes the whole-angle form, because
+    /// each pulse is a fixed angle and the device delivers a count per data interval, which is that
+    /// form's Δθ/Δt with S0 in angle per pulse (the frequency form would describe the pulse rate
+    /// instead and lose the count's unit).
+    pub fn equation_form(&self, mode: &str, output: &str) -> Option<&ModelForm> {
+        let form = if mode == "whole-angle" || output == "incremental-angle" {
+            "whole-angle"
+        } else {
+            output
+        };
+        self.model_forms.iter().find(|f| f.output == form)
+    }
+
     /// The 6.6 test methods a clause-12 procedure carries out.
     pub fn tests_of<'a>(&'a self, procedure: &'a str) -> impl Iterator<Item = &'a Clause> + 'a {
         self.clauses

@@ -167,3 +167,78 @@ fn corpus_snapshots() {
         insta::assert_snapshot!("json", format!("exit {}\n{}", json.code, json.stdout));
     });
 }
+
+#[test]
+fn mode_and_output_choose_the_equation_form() {
+    let cat = cvgspec::standard::catalog();
+    let form =
+        |mode: &str, output: &str| cat.equation_form(mode, output).map(|f| f.output.as_str());
+    assert_eq!(form("whole-angle", "digital"), Some("whole-angle"));
+    assert_eq!(form("force-rebalance", "digital"), Some("digital"));
+    assert_eq!(form("open-loop", "analog"), Some("analog"));
+    assert_eq!(form("open-loop", "frequency"), Some("frequency"));
+    assert_eq!(form("force-rebalance", "ratiometric"), Some("ratiometric"));
+    assert_eq!(
+        form("force-rebalance", "incremental-angle"),
+        Some("whole-angle")
+    );
+    let loaded = cvgspec::spec::load(
+        "x.yaml",
+        b"gyro:\n  mode: open-loop\n  output: analog\n",
+        cvgspec::spec::Limits::default(),
+    );
+    let spec = loaded.spec.expect("parses");
+    assert_eq!(
+        spec.equation_form().map(|f| f.s0_unit.as_str()),
+        Some("(deg/h)/V")
+    );
+}
+
+/// Every blank of the catalog (standard and project) is a field of the document's layout, every
+/// layout field is a catalog blank or clause node, and the schema describes exactly those fields.
+#[test]
+fn catalog_layout_and_schema_agree() {
+    use cvgspec::spec::layout::{LayoutNode, Slot, layout};
+    use std::collections::BTreeSet;
+    let cat = cvgspec::standard::catalog();
+    fn leaves(node: &LayoutNode, path: String, out: &mut BTreeSet<String>) {
+        if let Slot::Blank(..) = node.slot {
+            out.insert(path.clone());
+        }
+        for (k, c) in &node.children {
+            let p = if path.is_empty() {
+                k.clone()
+            } else {
+                format!("{path}.{k}")
+            };
+            leaves(c, p, out);
+        }
+        if let Some(item) = &node.item {
+            leaves(item, format!("{path}.0"), out);
+        }
+    }
+    let mut fields = BTreeSet::new();
+    leaves(layout(), String::new(), &mut fields);
+    let blanks: BTreeSet<String> = cat
+        .clauses
+        .iter()
+        .flat_map(|c| c.blanks.iter().map(|b| b.path.clone()))
+        .collect();
+    assert_eq!(fields, blanks, "every blank is exactly one layout field");
+    let schema = cvgspec::schema::schema();
+    for path in &blanks {
+        let mut node = &schema;
+        for seg in path.split('.') {
+            node = if seg == "0" {
+                &node["items"]
+            } else {
+                &node["properties"][seg]
+            };
+            assert!(!node.is_null(), "schema lacks {path} (at {seg})");
+        }
+        assert!(
+            node["description"].as_str().is_some_and(|d| !d.is_empty()),
+            "{path} has a description"
+        );
+    }
+}
