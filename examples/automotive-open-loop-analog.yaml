@@ -509,10 +509,12 @@ quality:
   reliability:
     burn_in:
       duration: 24 h
+    # Zero-failure demonstration of the 1 000 000 h MTBF at 60 % confidence needs
+    # ln(1/0.40) × 1 000 000 h = 916 291 h of combined operation: 240 units × 4000 h = 960 000 h.
     demonstration:
-      units: 77
-      hours_each: 1000 h
-      total_hours: 77000 h
+      units: 240
+      hours_each: 4000 h
+      total_hours: 960000 h
   conditions:
     remarks: Clause 11 applies to every test unless the test states otherwise.
 delivery:
