@@ -114,9 +114,12 @@ fn accepted(blank: &Blank) -> String {
 
 /// Checks a parsed unit against a list of allowed units: exact member, same dimension (open list, or
 /// a warning), or wrong dimension (an error).
+/// `dims` are the dimensions the catalog admits for the value (an open list may admit more kinds than
+/// its listed units show, e.g. one scale factor kind per 8.3 output form); empty means those of `units`.
 fn check_unit(
     unit: &Unit,
     units: &[String],
+    dims: &[Dimension],
     open: bool,
     what: &str,
     problems: &mut Vec<Problem>,
@@ -128,9 +131,10 @@ fn check_unit(
     if units.iter().filter_map(listed).any(|l| l.same_as(unit)) {
         return true;
     }
-    let same_dimension = units.iter().any(|u| {
-        Unit::parse_for(u, unit.dimension()).is_ok_and(|l| l.dimension() == unit.dimension())
-    });
+    let same_dimension = dims.contains(&unit.dimension())
+        || units.iter().any(|u| {
+            Unit::parse_for(u, unit.dimension()).is_ok_and(|l| l.dimension() == unit.dimension())
+        });
     if same_dimension {
         if !open {
             problems.push(Problem {
@@ -332,6 +336,7 @@ fn read_value(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
             check_unit(
                 &q.unit,
                 &blank.units,
+                &blank.dimensions,
                 blank.open_unit,
                 &blank.name,
                 problems,
@@ -374,6 +379,7 @@ fn read_range(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
             check_unit(
                 &r.low.unit,
                 &blank.units,
+                &blank.dimensions,
                 blank.open_unit,
                 &blank.name,
                 problems,
@@ -451,6 +457,7 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
             check_unit(
                 &t.nominal.unit,
                 &blank.units,
+                &blank.dimensions,
                 blank.open_unit,
                 &what,
                 problems,
@@ -462,6 +469,7 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
                     check_unit(
                         &t.plus.unit,
                         &blank.tolerance_units,
+                        &[],
                         blank.open_tolerance_unit,
                         &what,
                         problems,
