@@ -614,7 +614,7 @@ tests:
       alignment: 5 mrad
       table_rate: 0 rad/s
     results:
-      rate_tolerance: 0.052 rad/s
+      rate_tolerance: 0.05236 rad/s
   warm_up_time:
     classes: [acceptance]
     setup:

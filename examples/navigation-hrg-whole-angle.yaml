@@ -648,7 +648,7 @@ tests:
       alignment: 0.1 mrad
       table_rate: 0 rad/s
     results:
-      rate_tolerance: 0.00017 rad/s
+      rate_tolerance: 0.0001745 rad/s
   warm_up_time:
     classes: [acceptance]
     setup:

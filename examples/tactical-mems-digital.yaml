@@ -619,7 +619,7 @@ tests:
       alignment: 1 mrad
       table_rate: 0 rad/s
     results:
-      rate_tolerance: 0.017 rad/s
+      rate_tolerance: 0.01745 rad/s
   warm_up_time:
     classes: [acceptance]
     setup:
