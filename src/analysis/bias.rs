@@ -6,8 +6,7 @@ use std::fmt;
 use super::Sample;
 use super::compensated::CompensatedSum;
 
-/// Earth's nominal mean angular velocity, 7.292115e-5 rad/s (IERS Conventions 2010, Table 1.1).
-pub const EARTH_RATE: f64 = 7.292_115e-5;
+pub use crate::quantity::EARTH_RATE;
 
 /// Direction of the input reference axis in a static run (12.11.3.1: vertical, horizontal, polar).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,6 +3,7 @@
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::spec::Spec;
+use crate::standard::Part;
 
 /// One rule.
 #[derive(Clone, Copy, Debug)]
@@ -219,10 +220,13 @@ pub fn rule_of(code: &str) -> Option<&'static Rule> {
     RULES.iter().find(|r| r.code == code)
 }
 
-/// `--release`: every empty blank of an included, applicable clause is an error.
+/// `--release`: every empty blank of an included, applicable clause is an error. The project
+/// parameters under `project` are the exception: the standard asks for none of them, and each only
+/// serves the checks that need it (a word length means nothing to an analog gyro).
 pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
     spec.empty
         .iter()
+        .filter(|e| !(e.clause.part == Part::Project && e.path.starts_with("project.")))
         .filter(|e| {
             crate::spec::layout::clause_at(&e.path)
                 .and_then(|c| spec.clauses.get(&c.id))

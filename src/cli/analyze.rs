@@ -151,12 +151,26 @@ enum SidedArg {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum OrientationArg {
+    /// IRA vertical, up (`simulate --orientation ira-up`).
+    #[value(alias = "ira-up", alias = "vertical")]
     Up,
+    /// IRA vertical, down.
+    #[value(alias = "ira-down")]
     Down,
+    /// IRA horizontal, north.
+    #[value(alias = "ira-north", alias = "horizontal")]
     North,
+    /// IRA horizontal, south.
+    #[value(alias = "ira-south")]
     South,
+    /// IRA horizontal, east.
+    #[value(alias = "ira-east")]
     East,
+    /// IRA horizontal, west.
+    #[value(alias = "ira-west")]
     West,
+    /// IRA parallel to the earth's axis.
+    #[value(alias = "ira-polar")]
     Polar,
 }
 

@@ -64,7 +64,10 @@ impl Atom {
 }
 
 /// Standard gravity, 3rd CGPM (1901).
-pub(crate) const STANDARD_GRAVITY: f64 = 9.80665;
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// Earth's nominal mean angular velocity, 7.292115e-5 rad/s (IERS Conventions 2010, Table 1.1; the
+/// WGS 84 value is the same).
+pub const EARTH_RATE: f64 = 7.292_115e-5;
 /// One gram in kilograms.
 pub(crate) const GRAM: f64 = 1e-3;
 /// Offset of the Celsius scale: 0 degC = 273.15 K (SI Brochure, 9th edition, 2.3.1).

@@ -11,10 +11,7 @@
 
 use super::SimError;
 
-/// Earth's rotation rate (rad/s), WGS 84.
-pub const EARTH_RATE: f64 = 7.292_115e-5;
-/// Standard gravity (m/s²).
-pub const STANDARD_GRAVITY: f64 = 9.806_65;
+pub use crate::quantity::{EARTH_RATE, STANDARD_GRAVITY};
 
 type Vector = [f64; 3];
 

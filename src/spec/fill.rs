@@ -225,19 +225,64 @@ fn example(blank: &Blank) -> String {
     }
 }
 
-/// Parses a quantity for a blank, resolving spellings like "g" by the dimensions the blank allows.
-fn parse_quantity(text: &str, dims: &[Dimension]) -> Result<Quantity, QuantityError> {
-    let first = Quantity::parse(text);
-    if let Ok(q) = &first
-        && (dims.is_empty() || dims.contains(&q.unit.dimension()))
+/// A value whose text names its unit: a quantity, a range or a tolerance.
+trait Parsed: Sized {
+    fn parse(text: &str) -> Result<Self, QuantityError>;
+    fn parse_for(text: &str, d: Dimension) -> Result<Self, QuantityError>;
+    /// The dimension the blank's units constrain (the nominal's, for a tolerance).
+    fn dimension(&self) -> Dimension;
+}
+
+impl Parsed for Quantity {
+    fn parse(text: &str) -> Result<Self, QuantityError> {
+        Quantity::parse(text)
+    }
+    fn parse_for(text: &str, d: Dimension) -> Result<Self, QuantityError> {
+        Quantity::parse_for(text, d)
+    }
+    fn dimension(&self) -> Dimension {
+        self.unit.dimension()
+    }
+}
+
+impl Parsed for Range {
+    fn parse(text: &str) -> Result<Self, QuantityError> {
+        Range::parse(text)
+    }
+    fn parse_for(text: &str, d: Dimension) -> Result<Self, QuantityError> {
+        Range::parse_for(text, d)
+    }
+    fn dimension(&self) -> Dimension {
+        self.low.unit.dimension()
+    }
+}
+
+impl Parsed for Tolerance {
+    fn parse(text: &str) -> Result<Self, QuantityError> {
+        Tolerance::parse(text)
+    }
+    fn parse_for(text: &str, d: Dimension) -> Result<Self, QuantityError> {
+        Tolerance::parse_for(text, d)
+    }
+    fn dimension(&self) -> Dimension {
+        self.nominal.unit.dimension()
+    }
+}
+
+/// Parses a value for a blank, resolving spellings whose meaning depends on the dimension ("g" is
+/// gravity for an acceleration, gram for a mass) by the dimensions the blank admits.
+fn parse_for_blank<T: Parsed>(text: &str, dims: &[Dimension]) -> Result<T, QuantityError> {
+    let first = T::parse(text);
+    if let Ok(v) = &first
+        && (dims.is_empty() || dims.contains(&v.dimension()))
     {
         return first;
     }
     for d in dims {
-        if let Ok(q) = Quantity::parse_for(text, *d)
-            && q.unit.dimension() == *d
+        if let Ok(v) = T::parse_for(text, *d)
+            && v.dimension() == *d
         {
-            return Ok(q);
+            return Ok(v);
         }
     }
     first
@@ -331,7 +376,7 @@ fn read_value(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
         ));
         return None;
     }
-    match parse_quantity(&text, dims) {
+    match parse_for_blank::<Quantity>(&text, dims) {
         Ok(q) => {
             check_unit(
                 &q.unit,
@@ -359,7 +404,7 @@ fn read_range(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
             part_text(node, "min", unit.as_deref()),
             part_text(node, "max", unit.as_deref()),
         ) {
-            (Some(lo), Some(hi)) => parse_range(&format!("{lo} .. {hi}"), dims),
+            (Some(lo), Some(hi)) => parse_for_blank::<Range>(&format!("{lo} .. {hi}"), dims),
             _ => {
                 problems.push(Problem::error(
                     "schema/wrong-type",
@@ -372,7 +417,7 @@ fn read_range(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
             }
         }
     } else {
-        parse_range(scalar(node, blank, problems)?, dims)
+        parse_for_blank::<Range>(scalar(node, blank, problems)?, dims)
     };
     match parsed {
         Ok(r) => {
@@ -391,21 +436,6 @@ fn read_range(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
             None
         }
     }
-}
-
-fn parse_range(text: &str, dims: &[Dimension]) -> Result<Range, QuantityError> {
-    let first = Range::parse(text);
-    if let Ok(r) = &first
-        && (dims.is_empty() || dims.contains(&r.low.unit.dimension()))
-    {
-        return first;
-    }
-    for d in dims {
-        if let Ok(r) = Range::parse_for(text, *d) {
-            return Ok(r);
-        }
-    }
-    first
 }
 
 fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option<BlankValue> {
@@ -447,9 +477,9 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
                 return None;
             }
         };
-        parse_tolerance(&text, dims)
+        parse_for_blank::<Tolerance>(&text, dims)
     } else {
-        parse_tolerance(scalar(node, blank, problems)?, dims)
+        parse_for_blank::<Tolerance>(scalar(node, blank, problems)?, dims)
     };
     match parsed {
         Ok(t) => {
@@ -483,21 +513,6 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
             None
         }
     }
-}
-
-fn parse_tolerance(text: &str, dims: &[Dimension]) -> Result<Tolerance, QuantityError> {
-    let first = Tolerance::parse(text);
-    if let Ok(t) = &first
-        && (dims.is_empty() || dims.contains(&t.nominal.unit.dimension()))
-    {
-        return first;
-    }
-    for d in dims {
-        if let Ok(t) = Tolerance::parse_for(text, *d) {
-            return Ok(t);
-        }
-    }
-    first
 }
 
 fn read_statistic(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option<BlankValue> {

@@ -352,8 +352,10 @@ fn test_rules(spec: &Spec, tests: &[IncludedTest], diags: &mut Vec<Diagnostic>) 
         |id: &str| spec.includes(id) || spec.additions.requirements.iter().any(|r| r.id == id);
     for t in tests {
         let is_standard = cat.clause(&t.id).is_some();
-        if is_standard && t.verifies.is_empty() && has_included_child(spec, &t.id) {
-            // A test series node that only groups the tests below it.
+        if is_standard && has_included_child(spec, &t.id) {
+            // A test series whose tests below it are included: those tests answer for their own
+            // requirements, and the series node is their container (6.6.16 holds 6.6.16.1 and
+            // 6.6.16.2 whether or not 5.3.10 is stated).
             continue;
         }
         if !t.verifies.iter().any(|r| stated(r)) {
