@@ -1,6 +1,7 @@
 //! `cvgspec check`: loading, binding, traceability and the release rules, gathered into one report
 //! per file.
 
+mod resonator;
 pub mod rules;
 
 use serde::Serialize;
@@ -51,6 +52,7 @@ pub fn check(path: &str, bytes: &[u8], options: Options) -> FileReport {
         let (entries, trace_diags) = trace::trace(spec);
         trace_entries = entries;
         diagnostics.extend(trace_diags);
+        diagnostics.extend(resonator::check(spec));
         if options.release {
             diagnostics.extend(rules::empty_blanks(spec));
         }

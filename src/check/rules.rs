@@ -213,6 +213,18 @@ pub const RULES: &[Rule] = &[
         "6.2.1",
         "a usual acceptance test that is not in the acceptance class",
     ),
+    rule(
+        "consistency/resonator-run-down",
+        Error,
+        "5.3.8, 5.3.12.1, 12.14, B.7",
+        "a run-down time longer than the stated Q and drive frequency allow (a warning when the 12.14 threshold is assumed)",
+    ),
+    rule(
+        "consistency/resonator-bandwidth",
+        Error,
+        "5.3.11, 5.3.12, B.25",
+        "an open-loop bandwidth beyond what the stated split and damping give",
+    ),
 ];
 
 /// The rule of a code.

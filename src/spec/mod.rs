@@ -79,6 +79,19 @@ pub struct Filled {
     pub value: BlankValue,
 }
 
+impl Filled {
+    /// The value as the writer wrote it, with its unit ("0.2 s", "-40 .. 85 degC").
+    pub fn value_text(&self) -> String {
+        match &self.value {
+            BlankValue::Quantity(q) => q.to_string(),
+            BlankValue::Number(_, t) | BlankValue::Text(t) => t.clone(),
+            BlankValue::Range(r) => r.to_string(),
+            BlankValue::Tolerance(t) => t.to_string(),
+            BlankValue::Statistic(s) => s.canonical().to_owned(),
+        }
+    }
+}
+
 /// A blank of an included clause that has no value.
 #[derive(Debug)]
 pub struct EmptyBlank {
