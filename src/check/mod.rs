@@ -1,7 +1,9 @@
 //! `cvgspec check`: loading, binding, traceability and the release rules, gathered into one report
 //! per file.
 
+pub mod consistency;
 pub mod rules;
+pub mod testability;
 
 use serde::Serialize;
 
@@ -51,6 +53,8 @@ pub fn check(path: &str, bytes: &[u8], options: Options) -> FileReport {
         let (entries, trace_diags) = trace::trace(spec);
         trace_entries = entries;
         diagnostics.extend(trace_diags);
+        diagnostics.extend(consistency::check(spec));
+        diagnostics.extend(testability::check(spec));
         if options.release {
             diagnostics.extend(rules::empty_blanks(spec));
         }

@@ -212,6 +212,108 @@ pub const RULES: &[Rule] = &[
         "6.2.1",
         "a usual acceptance test that is not in the acceptance class",
     ),
+    rule(
+        "consistency/scale-factor-budget",
+        Error,
+        "5.3.2, 5.3, 5.3.2.2.1, 5.3.2.2.2, 5.3.2.1.1",
+        "the scale factor tolerance is smaller than the linear sum of its temperature, acceleration and linearity terms (warning where the temperature term is extrapolated)",
+    ),
+    rule(
+        "consistency/bias-budget",
+        Error,
+        "5.3.3.1.1, 5.3, 5.3.3.1.2.a, 5.3.3.1.2.b",
+        "the bias limit is smaller than DT·ΔT over the operating range plus Da·a (warning where ΔT is taken from the 5.3.2.2.1 reference)",
+    ),
+    rule(
+        "consistency/reference-outside-range",
+        Error,
+        "5.3.2.2.1",
+        "the reference temperature lies outside its temperature range",
+    ),
+    rule(
+        "consistency/linearity-exceeds-tolerance",
+        Error,
+        "5.3.2.1.1, 5.3.2",
+        "the linearity error exceeds the scale factor tolerance",
+    ),
+    rule(
+        "consistency/angle-storage-order",
+        Error,
+        "5.3.7.1, 5.3.7.2",
+        "the normal-operation stored angle is not below the over-range angle storage",
+    ),
+    rule(
+        "consistency/turn-on-after-warm-up",
+        Error,
+        "5.3.6.1, 5.3.6.2",
+        "the turn-on time is longer than the warm-up time",
+    ),
+    rule(
+        "consistency/operating-outside-survival",
+        Error,
+        "5.6.4.4, 5.6.3.1",
+        "the operating temperature range is not within a storage or survival temperature range",
+    ),
+    rule(
+        "consistency/thermal-shock-outside-survival",
+        Error,
+        "5.6.4.5, 5.6.4.4",
+        "the thermal shock limits reach beyond a survival temperature range",
+    ),
+    rule(
+        "consistency/test-temperature-outside-range",
+        Error,
+        "12.9.3.2.1, 5.3.2.2.1, 12.11.3.3.1, 5.3.3.1.2.b",
+        "a test temperature lies outside the range the test verifies",
+    ),
+    rule(
+        "consistency/data-rate-below-nyquist",
+        Error,
+        "5.3.11",
+        "the output data rate is below twice the bandwidth",
+    ),
+    rule(
+        "consistency/output-capacity",
+        Error,
+        "5.3.1, 5.3.2",
+        "an input rate limit exceeds the analog output swing times the scale factor",
+    ),
+    rule(
+        "testability/drift-earth-rate",
+        Error,
+        "12.11.3.1, 5.3.3.1.1",
+        "the earth rate left by the orientation tolerance is not small against the bias limit (r > 2 error, r > 1.25 warning)",
+    ),
+    rule(
+        "testability/drift-record-length",
+        Error,
+        "12.11.3.1, 12.11.4.1.2, 5.3.3.2.a, 5.3.3.2.b, 5.3.3.2.c",
+        "the record length and sample interval do not resolve N, B or K at its limit (Allan deviation confidence; r > 2 error, r > 1.25 warning)",
+    ),
+    rule(
+        "testability/drift-sample-rate",
+        Warning,
+        "12.11.3.1, 5.3.11",
+        "the drift sample rate is below twice the bandwidth (assumed the highest frequency of interest)",
+    ),
+    rule(
+        "testability/misalignment-fixture",
+        Error,
+        "12.12.3.1, 5.3.4.1, 11.1.2.2",
+        "mounting and fixture alignment do not resolve the misalignment limit (r > 2 error, r > 1.25 warning)",
+    ),
+    rule(
+        "testability/reliability-hours",
+        Error,
+        "6.4.2",
+        "units × hours per unit fall short of the combined hours",
+    ),
+    rule(
+        "testability/reliability-demonstration",
+        Error,
+        "6.4.2, 5.8.2, 12.19",
+        "the combined hours cannot demonstrate the MTBF at the stated confidence even with no failure (warning at an assumed 90 %)",
+    ),
 ];
 
 /// The rule of a code.

@@ -1,6 +1,8 @@
 //! All integration tests in one binary (one link instead of many).
 
 mod common;
+mod consistency;
 mod new_template;
 mod schema;
 mod spec_check;
+mod testability;

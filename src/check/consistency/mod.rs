@@ -1,0 +1,27 @@
+//! `consistency/…`: Part I against itself. Each rule reads the stated limits and the stated
+//! environment and reports where they contradict each other.
+
+mod budget;
+mod nesting;
+mod output;
+pub(in crate::check) mod read;
+
+use crate::diagnostic::Diagnostic;
+use crate::spec::Spec;
+
+/// Every consistency finding of a specification.
+pub fn check(spec: &Spec) -> Vec<Diagnostic> {
+    let rules: [fn(&Spec) -> Vec<Diagnostic>; 10] = [
+        budget::scale_factor,
+        budget::bias,
+        nesting::reference_temperature,
+        nesting::linearity,
+        nesting::angle_storage,
+        nesting::activation_time,
+        nesting::environments,
+        nesting::test_temperatures,
+        output::data_rate,
+        output::analog_swing,
+    ];
+    rules.iter().flat_map(|rule| rule(spec)).collect()
+}

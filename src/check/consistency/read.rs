@@ -1,0 +1,101 @@
+//! Reading the values the consistency and testability rules compare: applicable filled blanks by
+//! clause and blank name, and the writer's-unit texts the messages quote.
+
+use crate::diagnostic::Diagnostic;
+use crate::quantity::{Quantity, Range, Unit, format_sig};
+use crate::spec::{BlankValue, Filled, Spec};
+
+/// Every filled value of a clause's blank whose clause is applicable, in document order.
+pub(in crate::check) fn values<'a>(
+    spec: &'a Spec,
+    clause: &'a str,
+    blank: &'a str,
+) -> impl Iterator<Item = &'a Filled> + 'a {
+    spec.values_of(clause, blank).filter(move |f| {
+        spec.clauses
+            .get(f.clause.id.as_str())
+            .is_none_or(|n| n.applicable)
+    })
+}
+
+/// The first applicable quantity of a clause's blank, with its filled blank.
+pub(in crate::check) fn quantity<'a>(
+    spec: &'a Spec,
+    clause: &'a str,
+    blank: &'a str,
+) -> Option<(&'a Filled, &'a Quantity)> {
+    values(spec, clause, blank).find_map(|f| f.value.as_quantity().map(|q| (f, q)))
+}
+
+/// The first applicable range of a clause's blank, with its filled blank.
+pub(in crate::check) fn range<'a>(
+    spec: &'a Spec,
+    clause: &'a str,
+    blank: &'a str,
+) -> Option<(&'a Filled, &'a Range)> {
+    values(spec, clause, blank).find_map(|f| match &f.value {
+        BlankValue::Range(r) => Some((f, r)),
+        _ => None,
+    })
+}
+
+/// A bare count (a blank without unit): a number, or a quantity of unit one.
+pub(in crate::check) fn count<'a>(
+    spec: &'a Spec,
+    clause: &'a str,
+    blank: &'a str,
+) -> Option<(&'a Filled, f64)> {
+    values(spec, clause, blank).find_map(|f| match &f.value {
+        BlankValue::Number(v, _) => Some((f, *v)),
+        BlankValue::Quantity(q) if q.unit.is_one() => Some((f, q.value())),
+        _ => None,
+    })
+}
+
+/// "(5.3.2, line 31)": where a value was stated.
+pub(in crate::check) fn cite(f: &Filled) -> String {
+    format!("({}, line {})", f.clause.id, f.location.line)
+}
+
+/// A difference or coefficient given in SI, written in `unit` to three significant digits.
+pub(in crate::check) fn show(v_si: f64, unit: &Unit) -> String {
+    let v = v_si / unit.si_factor();
+    if unit.is_one() {
+        format_sig(v, 3)
+    } else {
+        format!("{} {}", format_sig(v, 3), unit)
+    }
+}
+
+/// A relative value (SI fraction) in ppm.
+pub(in crate::check) fn ppm(v: f64) -> String {
+    format!("{} ppm", format_sig(v * 1e6, 3))
+}
+
+/// Points a finding at its main value and lists the others as related.
+pub(in crate::check) fn locate(
+    d: Diagnostic,
+    main: &Filled,
+    others: &[(&Filled, &str)],
+) -> Diagnostic {
+    let mut d = d.at(main.path.clone(), main.location);
+    for (f, label) in others {
+        d = d.related(f.path.clone(), f.location, *label);
+    }
+    d
+}
+
+/// The sibling path of a list item's blank: "a.levels.0.range" with "applies_to" is
+/// "a.levels.0.applies_to".
+pub(in crate::check) fn sibling(path: &str, key: &str) -> String {
+    match path.rsplit_once('.') {
+        Some((parent, _)) => format!("{parent}.{key}"),
+        None => key.to_owned(),
+    }
+}
+
+/// An absolute value given in SI (a temperature in kelvin), written in `unit` to three significant
+/// digits.
+pub(in crate::check) fn show_absolute(v_si: f64, unit: &Unit) -> String {
+    format!("{} {}", format_sig(unit.from_si(v_si), 3), unit)
+}
