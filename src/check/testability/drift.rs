@@ -189,7 +189,7 @@ pub fn sample_rate(spec: &Spec) -> Vec<Diagnostic> {
         return Vec::new();
     };
     let tau0 = interval.si_difference();
-    if !(tau0 > 0.0) || 1.0 / tau0 >= 2.0 * bandwidth.si() {
+    if tau0.is_nan() || tau0 <= 0.0 || 1.0 / tau0 >= 2.0 * bandwidth.si() {
         return Vec::new();
     }
     let d = Diagnostic::warning(
