@@ -2,7 +2,9 @@
 //! per file.
 
 mod resonator;
+pub mod consistency;
 pub mod rules;
+pub mod testability;
 
 use serde::Serialize;
 
@@ -53,6 +55,8 @@ pub fn check(path: &str, bytes: &[u8], options: Options) -> FileReport {
         trace_entries = entries;
         diagnostics.extend(trace_diags);
         diagnostics.extend(resonator::check(spec));
+        diagnostics.extend(consistency::check(spec));
+        diagnostics.extend(testability::check(spec));
         if options.release {
             diagnostics.extend(rules::empty_blanks(spec));
         }

@@ -47,7 +47,10 @@ fn errors(text: &str, release: bool) -> Vec<String> {
     report
         .diagnostics
         .iter()
+        // The filler writes "1 <unit>" everywhere: structurally complete, numerically arbitrary, so
+        // the rules about the numbers (consistency/…, testability/…) are not this test's subject.
         .filter(|d| d.severity == Severity::Error)
+        .filter(|d| !d.code.starts_with("consistency/") && !d.code.starts_with("testability/"))
         .map(|d| format!("{}: {} ({:?})", d.code, d.message, d.path))
         .collect()
 }
