@@ -17,6 +17,10 @@ pub enum Format {
     Human,
     /// One JSON object: {"files": [{"path", "diagnostics", "trace"}]}.
     Json,
+    /// SARIF 2.1.0, for code-scanning annotations on pull requests.
+    Sarif,
+    /// JUnit XML: one testsuite per file, one testcase per requirement.
+    Junit,
 }
 
 /// When to color human output.
@@ -75,8 +79,14 @@ pub fn run(args: CheckArgs) -> ExitCode {
             }
         }
     }
+    let fail_at = match args.deny {
+        Some(Deny::Warnings) => Severity::Warning,
+        None => Severity::Error,
+    };
     let text = match args.format {
         Format::Json => report::json(&reports),
+        Format::Sarif => report::sarif(&reports),
+        Format::Junit => report::junit(&reports, fail_at),
         Format::Human => {
             let color = match args.color {
                 Color::Always => true,
@@ -97,10 +107,6 @@ pub fn run(args: CheckArgs) -> ExitCode {
     if super::write_stdout(&text).is_err() {
         return ExitCode::from(EXIT_USAGE);
     }
-    let fail_at = match args.deny {
-        Some(Deny::Warnings) => Severity::Warning,
-        None => Severity::Error,
-    };
     if reports
         .iter()
         .any(|r| r.worst().is_some_and(|w| w >= fail_at))

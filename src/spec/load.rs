@@ -122,8 +122,8 @@ fn parse_text(text: &str, limits: Limits) -> Result<Node, Box<Diagnostic>> {
         )
         .at_location(start())));
     }
-    let mut node: Node =
-        serde_saphyr::from_str_with_options(text, options(limits)).map_err(|e| yaml_error(&e))?;
+    let mut node: Node = serde_saphyr::from_str_with_options(text, options(limits))
+        .map_err(|e| yaml_error(&e, limits))?;
     restore_number_text(&mut node, text);
     Ok(node)
 }
@@ -155,14 +155,16 @@ fn restore_number_text(node: &mut Node, text: &str) {
     }
 }
 
-fn yaml_error(e: &serde_saphyr::Error) -> Box<Diagnostic> {
+fn yaml_error(e: &serde_saphyr::Error, limits: Limits) -> Box<Diagnostic> {
     let location = e
         .location()
         .map(|l| location_of(&l))
         .filter(|l| l.line > 0)
         .unwrap_or_else(start);
+    let budget = budget_message(e, limits);
     let message = first_line(&e.to_string());
     let code = match e {
+        _ if budget.is_some() => "yaml/budget",
         serde_saphyr::Error::Budget { .. }
         | serde_saphyr::Error::AliasReplayLimitExceeded { .. }
         | serde_saphyr::Error::AliasExpansionLimitExceeded { .. }
@@ -172,9 +174,45 @@ fn yaml_error(e: &serde_saphyr::Error) -> Box<Diagnostic> {
         // Some errors arrive wrapped (with a snippet or a path); their text still names the cause.
         _ if message.contains("limit exceeded") || message.contains("budget") => "yaml/budget",
         _ if message.contains("duplicate mapping key") => "yaml/duplicate-key",
+        // The parser refuses `.nan`, `.inf` and overflowing literals such as `1e400` itself.
+        _ if message.contains("non-finite float") => "unit/not-finite",
         _ => "yaml/syntax",
     };
-    Box::new(Diagnostic::error(code, message).at_location(location))
+    Box::new(Diagnostic::error(code, budget.unwrap_or(message)).at_location(location))
+}
+
+/// A budget breach in words that name the limit; none of these limits has an option to raise it.
+fn budget_message(e: &serde_saphyr::Error, limits: Limits) -> Option<String> {
+    use serde_saphyr::budget::BudgetBreach as B;
+    let mut e = e;
+    while let serde_saphyr::Error::WithSnippet { error, .. }
+    | serde_saphyr::Error::AliasError { error, .. } = e
+    {
+        e = error;
+    }
+    let what = match e {
+        serde_saphyr::Error::Budget { breach, .. } => match breach {
+            B::Depth { .. } => format!("nesting deeper than {} levels", limits.max_depth),
+            B::Nodes { .. } => format!("more than {} YAML nodes", limits.max_nodes),
+            B::Aliases { .. } => format!("more than {} aliases", limits.max_aliases),
+            B::Anchors { .. } => format!("more than {} anchors", limits.max_aliases),
+            B::ScalarBytes { .. } => format!("more than {} bytes of scalars", limits.max_bytes),
+            _ => return None,
+        },
+        serde_saphyr::Error::AliasReplayLimitExceeded { .. } => format!(
+            "aliases that expand to more than {} YAML nodes",
+            limits.max_nodes
+        ),
+        // The parser's own guard against deep flow collections, met before the depth budget.
+        _ if e.to_string().contains("recursion limit exceeded") => format!(
+            "nesting deeper than the YAML parser allows (the loader allows {} levels)",
+            limits.max_depth
+        ),
+        _ => return None,
+    };
+    Some(format!(
+        "the document has {what}: over the loader's limit (a specification needs far less; no option raises it)"
+    ))
 }
 
 /// serde-saphyr's messages carry their own "error: line x column y:" prefix, a snippet and hints

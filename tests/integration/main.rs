@@ -1,6 +1,9 @@
 //! All integration tests in one binary (one link instead of many).
 
+mod bad_inputs;
 mod common;
 mod new_template;
+mod readme;
+mod sarif_junit;
 mod schema;
 mod spec_check;

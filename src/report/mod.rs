@@ -1,5 +1,12 @@
-//! Printers of check reports: human (source snippets, as rustc and cargo print them) and JSON.
-//! They return text; only the CLI writes it out.
+//! Printers of check reports: human (source snippets, as rustc and cargo print them), JSON, SARIF
+//! 2.1.0 (code-scanning annotations) and JUnit XML (CI dashboards). They return text; only the CLI
+//! writes it out.
+
+mod junit;
+mod sarif;
+
+pub use junit::junit;
+pub use sarif::sarif;
 
 use annotate_snippets::{AnnotationKind, Group, Level, Origin, Renderer, Snippet};
 

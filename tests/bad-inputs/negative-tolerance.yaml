@@ -1,0 +1,3 @@
+requirements:
+  operating_temperature:
+    value: 70 degC +- -2 degC
