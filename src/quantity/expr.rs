@@ -191,7 +191,7 @@ impl Parser<'_> {
                 Some(self.superscript_exponent()?)
             }
             Some(c) if attached_digits && c.is_ascii_digit() && self.pos == start => {
-                Some(2 * self.digits()?)
+                Some(self.digits()?.saturating_mul(2))
             }
             _ => {
                 self.pos = start;
