@@ -11,6 +11,7 @@ pub mod diagnostic;
 pub mod model;
 pub mod output;
 pub mod quantity;
+pub mod render;
 pub mod report;
 pub mod resonator;
 pub mod schema;

@@ -8,6 +8,7 @@ mod catalog;
 mod check;
 mod eval;
 mod new;
+mod render;
 mod schema;
 mod simulate;
 mod simulate_resonator;
@@ -41,6 +42,8 @@ enum Command {
     Eval(Box<eval::EvalArgs>),
     /// Reduce gyro test data as the Part II results subclauses prescribe (12.9.4, 12.11.4, 12.12.4).
     Analyze(Box<analyze::AnalyzeArgs>),
+    /// Write the filled specification, the test procedure and the compliance matrix.
+    Render(Box<render::RenderArgs>),
 }
 
 /// Exit code for findings in the input (a specification error, bad data).
@@ -72,6 +75,7 @@ pub fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(*args),
         Command::Eval(args) => eval::run(*args),
         Command::Analyze(args) => analyze::run(*args),
+        Command::Render(args) => render::run(*args),
     }
 }
 

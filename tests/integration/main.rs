@@ -2,5 +2,6 @@
 
 mod common;
 mod new_template;
+mod render;
 mod schema;
 mod spec_check;

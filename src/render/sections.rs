@@ -1,0 +1,241 @@
+//! The clause sections shared by the specification and the test procedure: which clauses of the
+//! catalog a document shows, their filled values as the writer wrote them, and placeholders for the
+//! blanks still empty.
+
+use std::collections::BTreeSet;
+
+use serde::Serialize;
+
+use crate::spec::{BlankValue, Spec};
+use crate::standard::{Clause, ClauseRole, catalog, parent_id};
+
+/// The document's identification (the project blanks `document.*` and clause 9's blanks).
+#[derive(Clone, Debug, Serialize)]
+pub struct DocumentInfo {
+    /// X.document.title.
+    pub title: String,
+    /// 9: the gyro specification number.
+    pub number: String,
+    /// X.document.revision.
+    pub revision: String,
+    /// X.document.date, the only date printed.
+    pub date: String,
+    /// "IEEE Std 1431-2004".
+    pub standard: String,
+}
+
+/// Counts the placeholders shown for empty blanks.
+#[derive(Debug, Default)]
+pub struct Placeholders(usize);
+
+impl Placeholders {
+    /// How many were shown.
+    pub fn count(&self) -> usize {
+        self.0
+    }
+}
+
+/// One clause as a document shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct Section {
+    /// The clause number as printed ("5.3.3.1.2 a)").
+    pub number: String,
+    /// The catalog id ("5.3.3.1.2.a").
+    pub id: String,
+    /// The standard's title.
+    pub title: String,
+    /// The Markdown heading level (2 for a main clause, at most 6).
+    pub level: usize,
+    /// What the clause is (kebab-case role).
+    pub role: ClauseRole,
+    /// This project's one line on the clause (empty when the catalog gives none).
+    pub summary: String,
+    /// False when the writer (or an enclosing clause) marked it not applicable.
+    pub applicable: bool,
+    /// The writer's reason when not applicable (empty when none was given).
+    pub reason: String,
+    /// The values of its blanks, filled or placeholders.
+    pub values: Vec<Item>,
+}
+
+/// One blank of a section.
+#[derive(Clone, Debug, Serialize)]
+pub struct Item {
+    /// The blank's name, with the list item it belongs to ("positive limit, item 2").
+    pub name: String,
+    /// The value as written, with its unit, or the placeholder text.
+    pub value: String,
+    /// False for a placeholder.
+    pub filled: bool,
+    /// True for a clause reference the tool computed from the trace.
+    pub computed: bool,
+}
+
+/// The identification of the document.
+pub fn document_info(spec: &Spec) -> DocumentInfo {
+    let text = |path: &str| {
+        spec.value_at(path)
+            .map(|f| value_text(&f.value))
+            .unwrap_or_default()
+    };
+    DocumentInfo {
+        title: text("document.title"),
+        number: text("document.specification_number"),
+        revision: text("document.revision"),
+        date: text("document.date"),
+        standard: catalog().standard.replace("IEEE ", "IEEE Std "),
+    }
+}
+
+/// A filled value as the writer wrote it: the number's own text and the unit's spelling.
+pub fn value_text(v: &BlankValue) -> String {
+    match v {
+        BlankValue::Quantity(q) => q.to_string(),
+        BlankValue::Number(_, text) => text.clone(),
+        BlankValue::Range(r) => r.to_string(),
+        BlankValue::Tolerance(t) => t.to_string(),
+        BlankValue::Statistic(s) => s.to_string(),
+        BlankValue::Text(t) => t.clone(),
+    }
+}
+
+/// The clause number as printed: a lettered item's letter follows its clause ("5.3.3.1.2 a)").
+pub fn number(id: &str) -> String {
+    match id.rsplit_once('.') {
+        Some((head, letter)) if letter.len() == 1 && letter.as_bytes()[0].is_ascii_lowercase() => {
+            format!("{head} {letter})")
+        }
+        _ => id.to_owned(),
+    }
+}
+
+/// Where the clause would sit below its main clause: h2 for "5", h3 for "5.3", at most h6; a
+/// project parameter ("X.…") is an h3 below the specification's own section of them.
+fn level(id: &str) -> usize {
+    if id.starts_with("X.") {
+        return 3;
+    }
+    (id.split('.').count() + 1).min(6)
+}
+
+/// Whether the clause or an enclosing one is marked not applicable, and the writer's reason.
+fn applicability(spec: &Spec, id: &str) -> (bool, String) {
+    let mut cur = Some(id);
+    while let Some(c) = cur {
+        if let Some(node) = spec.clauses.get(c)
+            && !node.applicable
+        {
+            return (false, node.reason.clone().unwrap_or_default());
+        }
+        cur = parent_id(c);
+    }
+    (true, String::new())
+}
+
+/// The list item of a concrete path: the indices where the blank's path has `0` segments
+/// ("requirements.input_rate_limits.ranges.1.positive" → "item 2").
+fn item_suffix(pattern: &str, concrete: &str) -> String {
+    let indices: Vec<String> = pattern
+        .split('.')
+        .zip(concrete.split('.'))
+        .filter(|(p, _)| *p == "0")
+        .map(|(_, c)| {
+            c.parse::<usize>()
+                .map_or(c.to_owned(), |i| (i + 1).to_string())
+        })
+        .collect();
+    if indices.is_empty() {
+        String::new()
+    } else {
+        format!(", item {}", indices.join("."))
+    }
+}
+
+/// The sections of one part of the standard, in catalog order: the clauses `shown` selects and
+/// every clause enclosing one of them. A clause inside a not-applicable clause is left out; the
+/// not-applicable clause itself is shown with the writer's reason.
+pub fn sections(
+    spec: &Spec,
+    shown: impl Fn(&Clause) -> bool,
+    computed: impl Fn(&Clause) -> Vec<Item>,
+    draft: &mut Placeholders,
+) -> Vec<Section> {
+    let cat = catalog();
+    let mut ids: BTreeSet<&str> = BTreeSet::new();
+    for c in cat.clauses.iter().filter(|c| shown(c)) {
+        let mut cur = Some(c.id.as_str());
+        while let Some(id) = cur {
+            ids.insert(id);
+            cur = parent_id(id);
+        }
+    }
+    let mut out = Vec::new();
+    for c in cat.clauses.iter().filter(|c| ids.contains(c.id.as_str())) {
+        let (applicable, reason) = applicability(spec, &c.id);
+        let parent_out = parent_id(&c.id).is_some_and(|p| !applicability(spec, p).0);
+        if parent_out {
+            continue;
+        }
+        let mut values = Vec::new();
+        if applicable {
+            for f in spec.values.iter().filter(|f| f.clause.id == c.id) {
+                values.push(Item {
+                    name: format!("{}{}", f.blank.name, item_suffix(&f.blank.path, &f.path)),
+                    value: value_text(&f.value),
+                    filled: true,
+                    computed: false,
+                });
+            }
+            for e in spec.empty.iter().filter(|e| e.clause.id == c.id) {
+                draft.0 += 1;
+                values.push(Item {
+                    name: format!("{}{}", e.blank.name, item_suffix(&e.blank.path, &e.path)),
+                    value: format!("[to be filled: {}, clause {}]", e.blank.name, c.id),
+                    filled: false,
+                    computed: false,
+                });
+            }
+            values.extend(computed(c));
+        }
+        out.push(Section {
+            number: number(&c.id),
+            id: c.id.clone(),
+            title: c.title.clone(),
+            level: level(&c.id),
+            role: c.role,
+            summary: c.summary.clone(),
+            applicable,
+            reason,
+            values,
+        });
+    }
+    out
+}
+
+/// Whether the document states something for the clause: its node, a filled or an empty blank.
+pub fn stated(spec: &Spec, c: &Clause) -> bool {
+    spec.clauses.contains_key(&c.id)
+        || spec.values.iter().any(|f| f.clause.id == c.id)
+        || spec.empty.iter().any(|e| e.clause.id == c.id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lettered_items_print_their_letter_after_the_clause() {
+        assert_eq!(number("5.3.3.1.2.a"), "5.3.3.1.2 a)");
+        assert_eq!(number("5.3.1"), "5.3.1");
+        assert_eq!(number("12"), "12");
+    }
+
+    #[test]
+    fn list_items_are_numbered_from_one() {
+        assert_eq!(
+            item_suffix("a.ranges.0.positive", "a.ranges.1.positive"),
+            ", item 2"
+        );
+        assert_eq!(item_suffix("a.b", "a.b"), "");
+    }
+}

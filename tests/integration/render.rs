@@ -1,0 +1,451 @@
+//! `cvgspec render`: every filled value appears, with its unit, in its own clause's section; every
+//! included procedure appears in the test procedure with the clause references the trace gives; the
+//! CSV rows are the trace; HTML is well formed, escaped and deterministic; empty blanks are refused
+//! unless `--draft`.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use super::common;
+
+use cvgspec::check::{self, Options};
+use cvgspec::standard::{Blank, BlankKind, Clause, catalog};
+use cvgspec::template::{self, Choices};
+
+/// A valid value of the blank's kind; numbers written with trailing zeros ("0.30") so a float
+/// round trip would show.
+fn valid(c: &Clause, b: &Blank) -> Option<String> {
+    if cvgspec::spec::is_computed(c, b) {
+        return None;
+    }
+    let unit = b.units.first().map(String::as_str);
+    let with_unit = |n: &str| match unit {
+        Some(u) => format!("{n} {u}"),
+        None => n.to_owned(),
+    };
+    Some(match b.kind {
+        BlankKind::Value => with_unit("0.30"),
+        BlankKind::Range => with_unit("0.10 .. 1.50"),
+        BlankKind::Tolerance => {
+            let tol = b.tolerance_units.first().map(String::as_str).or(unit);
+            match (unit, tol) {
+                (Some(u), Some(t)) => format!("1.20 {u} ± 0.50 {t}"),
+                _ => "1.20 ± 0.50".to_owned(),
+            }
+        }
+        BlankKind::Statistic | BlankKind::Choice => b.choices.first()?.clone(),
+        BlankKind::UnitChoice => b.choices.first().or(b.units.first())?.clone(),
+        BlankKind::Text => format!("text of {}", c.id),
+        BlankKind::DrawingReference => "drawing D-100, figure 1".to_owned(),
+        BlankKind::ClauseReference => "5.2.3".to_owned(),
+    })
+}
+
+/// A filled specification written by `cvgspec new` and the filler, into `dir`.
+fn filled_spec(dir: &Path) -> String {
+    let choices = Choices {
+        mode: Some("force-rebalance".into()),
+        output: Some("digital".into()),
+        schema_path: "cvgspec.schema.json".into(),
+    };
+    let path = dir.join("spec.yaml");
+    std::fs::write(&path, template::render(&choices, &valid)).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+fn render_into(spec: &str, out: &Path, extra: &[&str]) -> common::Run {
+    let o = out.to_string_lossy().into_owned();
+    let mut args = vec!["render", spec, "--out", &o];
+    args.extend_from_slice(extra);
+    common::cvgspec(&args)
+}
+
+const FILES: [&str; 7] = [
+    "specification.md",
+    "specification.html",
+    "test-procedure.md",
+    "test-procedure.html",
+    "compliance-matrix.md",
+    "compliance-matrix.html",
+    "compliance-matrix.csv",
+];
+
+/// The Markdown split at its headings: the clause number of each heading → its text.
+fn clause_sections(md: &str) -> BTreeMap<String, String> {
+    let mut out: BTreeMap<String, String> = BTreeMap::new();
+    let mut current = String::new();
+    for line in md.lines() {
+        if let Some(h) = line.strip_prefix('#') {
+            let h = h.trim_start_matches('#').trim();
+            let mut words = h.split_whitespace();
+            let mut number = words.next().unwrap_or("").to_owned();
+            if let Some(letter) = words.next().and_then(|w| w.strip_suffix(')'))
+                && letter.len() == 1
+            {
+                number = format!("{number}.{letter}");
+            }
+            current = number;
+            continue;
+        }
+        out.entry(current.clone()).or_default().push_str(line);
+        out.entry(current.clone()).or_default().push('\n');
+    }
+    out
+}
+
+/// Undoes the Markdown backslash escapes of a printed value.
+fn unescape(s: &str) -> String {
+    let mut out = String::new();
+    let mut chars = s.chars();
+    while let Some(c) = chars.next() {
+        if c == '\\' {
+            if let Some(n) = chars.next() {
+                out.push(n);
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+#[test]
+fn every_filled_value_appears_in_its_own_clause() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = filled_spec(dir.path());
+    let out = dir.path().join("out");
+    let run = render_into(&spec, &out, &[]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for f in FILES {
+        assert!(out.join(f).is_file(), "{f} written");
+    }
+    let bytes = std::fs::read(&spec).unwrap();
+    let loaded = cvgspec::spec::load(&spec, &bytes, Default::default());
+    let s = loaded.spec.unwrap();
+    let spec_md = unescape(&std::fs::read_to_string(out.join("specification.md")).unwrap());
+    let proc_md = unescape(&std::fs::read_to_string(out.join("test-procedure.md")).unwrap());
+    let spec_sections = clause_sections(&spec_md);
+    let proc_sections = clause_sections(&proc_md);
+    let mut checked = 0;
+    for f in &s.values {
+        let sections = match f.clause.part {
+            cvgspec::standard::Part::II => &proc_sections,
+            _ => &spec_sections,
+        };
+        let text = sections
+            .get(&f.clause.id)
+            .unwrap_or_else(|| panic!("clause {} has a section", f.clause.id));
+        let value = match &f.value {
+            cvgspec::spec::BlankValue::Quantity(q) => q.to_string(),
+            cvgspec::spec::BlankValue::Range(r) => r.to_string(),
+            cvgspec::spec::BlankValue::Tolerance(t) => t.to_string(),
+            cvgspec::spec::BlankValue::Statistic(x) => x.to_string(),
+            cvgspec::spec::BlankValue::Number(_, t) | cvgspec::spec::BlankValue::Text(t) => {
+                t.clone()
+            }
+        };
+        assert!(
+            text.contains(&value),
+            "{} {}: `{value}` not in its section:\n{text}",
+            f.clause.id,
+            f.blank.name
+        );
+        checked += 1;
+    }
+    assert!(
+        checked > 100,
+        "the filled template has many values ({checked})"
+    );
+    assert!(!spec_md.contains("0.30000000000000004"));
+}
+
+#[test]
+fn procedures_and_their_clause_references_follow_the_trace() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = filled_spec(dir.path());
+    let out = dir.path().join("out");
+    assert_eq!(render_into(&spec, &out, &[]).code, 0);
+    let bytes = std::fs::read(&spec).unwrap();
+    let report = check::check(&spec, &bytes, Options::default());
+    let loaded = cvgspec::spec::load(&spec, &bytes, Default::default());
+    let s = loaded.spec.unwrap();
+    let proc_md = unescape(&std::fs::read_to_string(out.join("test-procedure.md")).unwrap());
+    let sections = clause_sections(&proc_md);
+    let cat = catalog();
+    // The test methods a clause-12 clause serves: those of its nearest enclosing procedure.
+    let owners = |id: &str| -> Vec<&str> {
+        let mut cur = Some(id);
+        while let Some(c) = cur {
+            let t: Vec<&str> = cat
+                .clauses
+                .iter()
+                .filter(|t| t.procedure.as_deref() == Some(c))
+                .map(|t| t.id.as_str())
+                .collect();
+            if !t.is_empty() {
+                return t;
+            }
+            cur = cvgspec::standard::parent_id(c);
+        }
+        Vec::new()
+    };
+    let mut references = 0;
+    for node in s.clauses.values().filter(|n| n.applicable) {
+        let Some(p) = node.clause.procedure.as_deref() else {
+            continue;
+        };
+        assert!(
+            sections.contains_key(p),
+            "procedure {p} of {} shown",
+            node.clause.id
+        );
+    }
+    for c in cat.clauses.iter().filter(|c| {
+        c.blanks.iter().any(|b| cvgspec::spec::is_computed(c, b)) && sections.contains_key(&c.id)
+    }) {
+        let included: Vec<&str> = owners(&c.id)
+            .into_iter()
+            .filter(|t| s.includes(t))
+            .collect();
+        let expected: Vec<&str> = report
+            .trace
+            .iter()
+            .filter(|e| e.status == cvgspec::trace::Status::Verified)
+            .filter(|e| e.tests.iter().any(|t| included.contains(&t.as_str())))
+            .map(|e| e.requirement.as_str())
+            .collect();
+        for line in sections[&c.id]
+            .lines()
+            .filter(|l| l.contains("requirements of clause"))
+        {
+            let refs = line
+                .split("requirements of clause")
+                .nth(1)
+                .unwrap()
+                .trim_start_matches('s')
+                .trim()
+                .trim_end_matches('.');
+            // Printed numbers back to ids: "5.3.3.1.2 a)" is 5.3.3.1.2.a.
+            let got: Vec<String> = refs
+                .split(", ")
+                .map(|r| r.trim_end_matches(')').replace(' ', "."))
+                .collect();
+            assert_eq!(got, expected, "{}: {line}", c.id);
+            references += 1;
+        }
+    }
+    assert!(
+        references > 10,
+        "the filled template has many computed references ({references})"
+    );
+}
+
+#[test]
+fn csv_rows_are_the_trace() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = filled_spec(dir.path());
+    let out = dir.path().join("out");
+    assert_eq!(render_into(&spec, &out, &[]).code, 0);
+    let bytes = std::fs::read(&spec).unwrap();
+    let report = check::check(&spec, &bytes, Options::default());
+    let trace = serde_json::to_value(&report.trace).unwrap();
+    let csv = std::fs::read_to_string(out.join("compliance-matrix.csv")).unwrap();
+    let lines: Vec<&str> = csv.split("\r\n").filter(|l| !l.is_empty()).collect();
+    assert!(lines[0].starts_with("requirement,title,"));
+    let rows = trace.as_array().unwrap();
+    assert_eq!(lines.len() - 1, rows.len());
+    for (line, row) in lines[1..].iter().zip(rows) {
+        let fields = parse_csv_line(line);
+        assert_eq!(fields.len(), 8, "{line}");
+        assert_eq!(fields[0], row["requirement"].as_str().unwrap());
+        let list = |k: &str| -> String {
+            row[k]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_str().unwrap())
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        assert_eq!(fields[3], list("tests"));
+        assert_eq!(fields[4], list("procedures"));
+        assert_eq!(fields[6], row["status"].as_str().unwrap());
+    }
+}
+
+/// RFC 4180 fields of one line (no line breaks inside fields in these rows).
+fn parse_csv_line(line: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => out.push(std::mem::take(&mut cur)),
+            _ => cur.push(c),
+        }
+    }
+    out.push(cur);
+    out
+}
+
+#[test]
+fn html_is_well_formed_escaped_and_deterministic() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = filled_spec(dir.path());
+    let text = std::fs::read_to_string(&spec).unwrap().replacen(
+        "text of 5.1",
+        "<script>alert(1)</script>",
+        1,
+    );
+    std::fs::write(&spec, text).unwrap();
+    let a = dir.path().join("a");
+    let b = dir.path().join("b");
+    assert_eq!(render_into(&spec, &a, &[]).code, 0);
+    assert_eq!(render_into(&spec, &b, &[]).code, 0);
+    for f in FILES {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f} is deterministic"
+        );
+    }
+    for f in FILES.iter().filter(|f| f.ends_with(".html")) {
+        let html = std::fs::read_to_string(a.join(f)).unwrap();
+        assert!(!html.contains("<script"), "{f}: no script element");
+        if *f == "specification.html" {
+            assert!(
+                html.contains("&lt;script&gt;alert(1)&lt;&#x2F;script&gt;")
+                    || html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"),
+                "the title shows as text"
+            );
+        }
+        assert_eq!(html.matches("<h1").count(), 1, "{f}: one h1");
+        assert_balanced(&html, f);
+        let mut ids: Vec<&str> = html
+            .split(" id=\"")
+            .skip(1)
+            .map(|s| s.split('"').next().unwrap())
+            .collect();
+        let n = ids.len();
+        ids.sort();
+        ids.dedup();
+        assert_eq!(ids.len(), n, "{f}: ids unique");
+    }
+}
+
+/// Every element except the void ones is closed in the order it was opened.
+fn assert_balanced(html: &str, name: &str) {
+    const VOID: [&str; 5] = ["meta", "br", "hr", "img", "!DOCTYPE"];
+    let mut stack: Vec<String> = Vec::new();
+    let mut rest = html;
+    while let Some(i) = rest.find('<') {
+        rest = &rest[i + 1..];
+        let end = rest.find('>').expect("tag closes");
+        let tag = &rest[..end];
+        rest = &rest[end + 1..];
+        if let Some(closing) = tag.strip_prefix('/') {
+            let open = stack.pop();
+            assert_eq!(open.as_deref(), Some(closing), "{name}: </{closing}>");
+        } else {
+            let t = tag.split([' ', '/']).next().unwrap();
+            if !VOID.contains(&t) && !tag.ends_with('/') {
+                stack.push(t.to_owned());
+            }
+        }
+    }
+    assert!(stack.is_empty(), "{name}: unclosed {stack:?}");
+}
+
+#[test]
+fn empty_blanks_are_refused_unless_draft() {
+    let dir = tempfile::tempdir().unwrap();
+    let choices = Choices {
+        mode: Some("open-loop".into()),
+        output: Some("analog".into()),
+        schema_path: "cvgspec.schema.json".into(),
+    };
+    let spec = dir.path().join("empty.yaml");
+    std::fs::write(&spec, template::render(&choices, &|_, _| None)).unwrap();
+    let s = spec.to_string_lossy().into_owned();
+    let out = dir.path().join("out");
+    let run = render_into(&s, &out, &[]);
+    assert_eq!(run.code, 1);
+    assert!(run.stderr.contains("schema/empty-blank"), "{}", run.stderr);
+    assert!(
+        !out.exists() || std::fs::read_dir(&out).unwrap().next().is_none(),
+        "nothing written"
+    );
+    let run = render_into(&s, &out, &["--draft"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let bytes = std::fs::read(&spec).unwrap();
+    let release = check::check(
+        &s,
+        &bytes,
+        Options {
+            release: true,
+            ..Options::default()
+        },
+    );
+    let refused = release
+        .diagnostics
+        .iter()
+        .filter(|d| d.code == "schema/empty-blank")
+        .count();
+    let md = std::fs::read_to_string(out.join("specification.md")).unwrap();
+    let proc_md = std::fs::read_to_string(out.join("test-procedure.md")).unwrap();
+    let shown = md.matches("to be filled:").count() + proc_md.matches("to be filled:").count();
+    assert_eq!(
+        shown, refused,
+        "one placeholder per blank a release refuses"
+    );
+    assert!(
+        run.stderr
+            .contains(&format!("draft: {shown} empty blank(s)")),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        md.contains("\\[to be filled: positive limit, clause 5.3.1\\]"),
+        "placeholder names the clause"
+    );
+}
+
+#[test]
+fn a_template_naming_a_missing_value_is_an_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = filled_spec(dir.path());
+    let templates = dir.path().join("t");
+    std::fs::create_dir(&templates).unwrap();
+    std::fs::write(
+        templates.join("compliance-matrix.md.j2"),
+        "{{ no_such_value }}\n",
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let t = templates.to_string_lossy().into_owned();
+    let run = render_into(&spec, &out, &["--templates", &t]);
+    assert_eq!(run.code, 2);
+    assert!(
+        run.stderr.contains("compliance-matrix.md.j2"),
+        "{}",
+        run.stderr
+    );
+    assert!(!out.join("specification.md").exists(), "no partial set");
+    std::fs::write(
+        templates.join("compliance-matrix.md.j2"),
+        "# House {{ doc.number }}\n",
+    )
+    .unwrap();
+    assert_eq!(
+        render_into(&spec, &out, &["--templates", &t, "--format", "md"]).code,
+        0
+    );
+    let md = std::fs::read_to_string(out.join("compliance-matrix.md")).unwrap();
+    assert_eq!(md, "# House text of 9\n");
+}
