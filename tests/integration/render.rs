@@ -109,12 +109,66 @@ fn unescape(s: &str) -> String {
     out
 }
 
+/// The specifications every per-document test runs on: the filled template and every example.
+fn specs(dir: &Path) -> Vec<String> {
+    let mut v = vec![filled_spec(dir)];
+    v.extend(
+        common::examples()
+            .iter()
+            .map(|p| p.to_string_lossy().into_owned()),
+    );
+    v
+}
+
 #[test]
 fn every_filled_value_appears_in_its_own_clause() {
     let dir = tempfile::tempdir().unwrap();
-    let spec = filled_spec(dir.path());
-    let out = dir.path().join("out");
-    let run = render_into(&spec, &out, &[]);
+    for spec in specs(dir.path()) {
+        values_in_sections(&spec, &dir.path().join("values"));
+    }
+}
+
+#[test]
+fn procedures_and_their_clause_references_follow_the_trace() {
+    let dir = tempfile::tempdir().unwrap();
+    for spec in specs(dir.path()) {
+        references_follow_trace(&spec, &dir.path().join("refs"));
+    }
+}
+
+#[test]
+fn csv_rows_are_the_trace() {
+    let dir = tempfile::tempdir().unwrap();
+    for spec in specs(dir.path()) {
+        csv_is_trace(&spec, &dir.path().join("csv"));
+    }
+}
+
+/// Snapshots of every document of every example, so a wording change shows in review. The HTML
+/// is the Markdown converted plus the page wrapper, so the Markdown and CSV carry the wording.
+#[test]
+fn example_documents_snapshots() {
+    let dir = tempfile::tempdir().unwrap();
+    for example in common::examples() {
+        let out = dir.path().join("snap");
+        let e = example.to_string_lossy().into_owned();
+        assert_eq!(render_into(&e, &out, &[]).code, 0);
+        let stem = example.file_stem().unwrap().to_string_lossy().into_owned();
+        for f in [
+            "specification.md",
+            "test-procedure.md",
+            "compliance-matrix.md",
+            "compliance-matrix.csv",
+        ] {
+            let text = std::fs::read_to_string(out.join(f)).unwrap();
+            insta::assert_snapshot!(format!("render__{stem}__{f}"), text);
+        }
+    }
+}
+
+fn values_in_sections(spec: &str, out: &Path) {
+    let spec = spec.to_owned();
+    let run = render_into(&spec, out, &[]);
     assert_eq!(run.code, 0, "{}", run.stderr);
     for f in FILES {
         assert!(out.join(f).is_file(), "{f} written");
@@ -159,12 +213,9 @@ fn every_filled_value_appears_in_its_own_clause() {
     assert!(!spec_md.contains("0.30000000000000004"));
 }
 
-#[test]
-fn procedures_and_their_clause_references_follow_the_trace() {
-    let dir = tempfile::tempdir().unwrap();
-    let spec = filled_spec(dir.path());
-    let out = dir.path().join("out");
-    assert_eq!(render_into(&spec, &out, &[]).code, 0);
+fn references_follow_trace(spec: &str, out: &Path) {
+    let spec = spec.to_owned();
+    assert_eq!(render_into(&spec, out, &[]).code, 0);
     let bytes = std::fs::read(&spec).unwrap();
     let report = check::check(&spec, &bytes, Options::default());
     let loaded = cvgspec::spec::load(&spec, &bytes, Default::default());
@@ -240,12 +291,9 @@ fn procedures_and_their_clause_references_follow_the_trace() {
     );
 }
 
-#[test]
-fn csv_rows_are_the_trace() {
-    let dir = tempfile::tempdir().unwrap();
-    let spec = filled_spec(dir.path());
-    let out = dir.path().join("out");
-    assert_eq!(render_into(&spec, &out, &[]).code, 0);
+fn csv_is_trace(spec: &str, out: &Path) {
+    let spec = spec.to_owned();
+    assert_eq!(render_into(&spec, out, &[]).code, 0);
     let bytes = std::fs::read(&spec).unwrap();
     let report = check::check(&spec, &bytes, Options::default());
     let trace = serde_json::to_value(&report.trace).unwrap();
