@@ -2,7 +2,7 @@
 //! catalog a document shows, their filled values as the writer wrote them, and placeholders for the
 //! blanks still empty.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use serde::Serialize;
 
@@ -169,6 +169,14 @@ pub fn sections(
             cur = parent_id(id);
         }
     }
+    let mut filled: BTreeMap<&str, Vec<&crate::spec::Filled>> = BTreeMap::new();
+    for f in &spec.values {
+        filled.entry(f.clause.id.as_str()).or_default().push(f);
+    }
+    let mut empty: BTreeMap<&str, Vec<&crate::spec::EmptyBlank>> = BTreeMap::new();
+    for e in &spec.empty {
+        empty.entry(e.clause.id.as_str()).or_default().push(e);
+    }
     let mut out = Vec::new();
     for c in cat.clauses.iter().filter(|c| ids.contains(c.id.as_str())) {
         let (applicable, reason) = applicability(spec, &c.id);
@@ -178,7 +186,7 @@ pub fn sections(
         }
         let mut values = Vec::new();
         if applicable {
-            for f in spec.values.iter().filter(|f| f.clause.id == c.id) {
+            for f in filled.get(c.id.as_str()).into_iter().flatten() {
                 values.push(Item {
                     name: format!("{}{}", f.blank.name, item_suffix(&f.blank.path, &f.path)),
                     value: value_text(&f.value),
@@ -186,7 +194,7 @@ pub fn sections(
                     computed: false,
                 });
             }
-            for e in spec.empty.iter().filter(|e| e.clause.id == c.id) {
+            for e in empty.get(c.id.as_str()).into_iter().flatten() {
                 draft.0 += 1;
                 values.push(Item {
                     name: format!("{}{}", e.blank.name, item_suffix(&e.blank.path, &e.path)),

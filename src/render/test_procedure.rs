@@ -1,6 +1,9 @@
 //! The context of `test-procedure.md`: Part II (clauses 9 to 12) for the procedures the document
 //! includes, with every "requirements of clause ___" reference computed from the trace.
 
+use std::collections::BTreeMap;
+use std::sync::OnceLock;
+
 use serde::Serialize;
 
 use super::sections::{self, DocumentInfo, Item, Placeholders, Section};
@@ -38,16 +41,20 @@ pub struct AddedTestRow {
 /// The 6.6 test methods that a clause-12 clause serves: those of the nearest clause (itself or an
 /// enclosing one) that carries out a test method.
 fn owners(id: &str) -> Vec<&'static Clause> {
-    let cat = catalog();
+    static BY_PROCEDURE: OnceLock<BTreeMap<&'static str, Vec<&'static Clause>>> = OnceLock::new();
+    let by_procedure = BY_PROCEDURE.get_or_init(|| {
+        let mut m: BTreeMap<&'static str, Vec<&'static Clause>> = BTreeMap::new();
+        for c in &catalog().clauses {
+            if let Some(p) = c.procedure.as_deref() {
+                m.entry(p).or_default().push(c);
+            }
+        }
+        m
+    });
     let mut cur = Some(id);
     while let Some(c) = cur {
-        let tests: Vec<&'static Clause> = cat
-            .clauses
-            .iter()
-            .filter(|t| t.procedure.as_deref() == Some(c))
-            .collect();
-        if !tests.is_empty() {
-            return tests;
+        if let Some(tests) = by_procedure.get(c) {
+            return tests.clone();
         }
         cur = parent_id(c);
     }
