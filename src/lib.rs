@@ -7,6 +7,7 @@ pub mod analysis;
 pub mod check;
 pub mod cli;
 pub mod data;
+pub mod device;
 pub mod diagnostic;
 pub mod model;
 pub mod output;

@@ -8,12 +8,16 @@ use std::process::ExitCode;
 use clap::{Args, Subcommand, ValueEnum};
 
 use super::{EXIT_FINDINGS, EXIT_USAGE};
+use crate::check;
+use crate::device::{self, Device, SceneParameters};
+use crate::diagnostic::Severity;
 use crate::model::text::{self, TextError};
 use crate::model::{Coefficients, OutputType, Term};
 use crate::quantity::{Dimension, Quantity, Unit};
 use crate::sim::{
     Conditions, Orientation, Quantization, RunError, Sample, Scene, Simulation, TemperatureLeg,
 };
+use crate::spec::{self, Spec};
 
 /// Simulate a gyro record (8.3 model equation in a Part II test scene).
 #[derive(Debug, Args)]
@@ -70,6 +74,10 @@ enum QuantizeMode {
 
 #[derive(Debug, Args)]
 struct RunArgs {
+    /// A specification: simulate the device at every stated limit in the scene's stated test
+    /// parameters (the flags below override or complete them).
+    #[arg(long, conflicts_with_all = ["output_type", "scale_factor", "reference_voltage"])]
+    spec: Option<PathBuf>,
     /// Random drift coefficients: "N=0.15 deg/sqrt(h), B=0.5 deg/h, K=0.01 deg/h/sqrt(h), R=…, Q=…, qc=…, Tc=…".
     #[arg(long, default_value = "")]
     noise: String,
@@ -81,8 +89,8 @@ struct RunArgs {
     coefficients: String,
     /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, or rate
     /// (an ideal rate output, no output stage).
-    #[arg(long, default_value = "rate")]
-    output_type: String,
+    #[arg(long)]
+    output_type: Option<String>,
     /// S0, the nominal scale factor, e.g. "0.1 (deg/s)/V", "0.01 (deg/s)/LSB", "1e-4 deg/LSB".
     #[arg(long)]
     scale_factor: Option<String>,
@@ -109,27 +117,27 @@ struct RunArgs {
     #[arg(long, value_enum, default_value = "drift")]
     scene: SceneName,
     /// Mounting of a static scene: ira-up, ira-down, ira-north, ira-south, ira-east, ira-west,
-    /// ira-polar, xra-up, yra-up.
-    #[arg(long, default_value = "ira-up")]
-    orientation: String,
-    /// Latitude, e.g. "45 deg".
-    #[arg(long, default_value = "0 deg")]
-    latitude: String,
-    /// Test temperature, e.g. "25 degC".
-    #[arg(long, default_value = "25 degC")]
-    temperature: String,
-    /// Temperature at which ΔT = 0.
-    #[arg(long, default_value = "25 degC")]
-    reference_temperature: String,
+    /// ira-polar, xra-up, yra-up [default: ira-up].
+    #[arg(long)]
+    orientation: Option<String>,
+    /// Latitude, e.g. "45 deg" [default: 0 deg].
+    #[arg(long)]
+    latitude: Option<String>,
+    /// Test temperature, e.g. "25 degC" [default: 25 degC].
+    #[arg(long)]
+    temperature: Option<String>,
+    /// Temperature at which ΔT = 0 [default: 25 degC].
+    #[arg(long)]
+    reference_temperature: Option<String>,
     /// Scale factor rates, signed for direction: "1, -1, 10, -10, 100, -100 deg/s".
     #[arg(long)]
     rates: Option<String>,
-    /// Table revolutions per measurement (scale factor, misalignment).
-    #[arg(long, default_value = "1")]
-    revolutions: f64,
-    /// Measurements at each rate (scale factor).
-    #[arg(long, default_value_t = 1)]
-    measurements: u32,
+    /// Table revolutions per measurement (scale factor, misalignment) [default: 1].
+    #[arg(long)]
+    revolutions: Option<f64>,
+    /// Measurements at each rate (scale factor) [default: 1].
+    #[arg(long)]
+    measurements: Option<u32>,
     /// Zero-rate runs before the rates (scale factor).
     #[arg(long, default_value_t = 1)]
     zero_rate_runs: u32,
@@ -233,11 +241,6 @@ fn list(
         .collect()
 }
 
-fn required<'a>(flag: &str, v: &'a Option<String>, scene: &str) -> Result<&'a str, Usage> {
-    v.as_deref()
-        .ok_or_else(|| Usage(format!("--{flag} is required for the {scene} scene")))
-}
-
 fn profile(text: &str) -> Result<Vec<TemperatureLeg>, Usage> {
     let bad = |leg: &str| {
         Usage(format!(
@@ -277,76 +280,169 @@ fn profile(text: &str) -> Result<Vec<TemperatureLeg>, Usage> {
     Ok(legs)
 }
 
-fn scene(a: &RunArgs) -> Result<Scene, Usage> {
+/// Why a run could not be set up: a bad argument (exit 2) or a specification that does not state
+/// what the run needs (exit 1).
+enum Setup {
+    Usage(String),
+    Findings(String),
+}
+
+impl From<Usage> for Setup {
+    fn from(u: Usage) -> Setup {
+        Setup::Usage(u.0)
+    }
+}
+
+/// Where a scene parameter comes from when its flag is absent: the specification (when simulating
+/// one), else nothing.
+struct Source<'a> {
+    /// The specification's stated parameters, when `--spec` is given.
+    spec: Option<&'a SceneParameters>,
+}
+
+impl Source<'_> {
+    /// The flag's value, else the stated one, else an error naming the flag (and, with a
+    /// specification, the blank that would state it).
+    fn pick<T>(
+        &self,
+        flag: Option<Result<T, Usage>>,
+        stated: impl FnOnce(&SceneParameters) -> Option<T>,
+        missing: (&'static str, &'static str, &'static str),
+        flag_name: &str,
+    ) -> Result<T, Setup> {
+        if let Some(v) = flag {
+            return Ok(v?);
+        }
+        match self.spec {
+            Some(p) => stated(p).ok_or_else(|| {
+                Setup::Findings(format!(
+                    "{}; or give --{flag_name}",
+                    device::missing(missing.0, missing.1, missing.2)
+                ))
+            }),
+            None => Err(Setup::Usage(format!(
+                "--{flag_name} is required for the {} scene",
+                missing
+                    .0
+                    .trim_start_matches("the ")
+                    .trim_end_matches(" scene")
+            ))),
+        }
+    }
+
+    /// The flag's value, else the stated one, else `default`.
+    fn or<T>(
+        &self,
+        flag: Option<Result<T, Usage>>,
+        stated: impl FnOnce(&SceneParameters) -> Option<T>,
+        default: T,
+    ) -> Result<T, Usage> {
+        match flag {
+            Some(v) => v,
+            None => Ok(self.spec.and_then(stated).unwrap_or(default)),
+        }
+    }
+}
+
+fn scene(a: &RunArgs, source: &Source) -> Result<Scene, Setup> {
     use Dimension as D;
-    let duration = |scene: &str| -> Result<f64, Usage> {
-        si(
-            "duration",
-            required("duration", &a.duration, scene)?,
-            D::TIME,
-            "s",
-        )
+    let orientation = |scene: &'static str| -> Result<Orientation, Setup> {
+        let flag = a
+            .orientation
+            .as_deref()
+            .map(|o| Orientation::parse(o).map_err(|e| Usage(e.to_string())));
+        match (flag, source.spec) {
+            (Some(f), _) => Ok(f?),
+            (None, Some(_)) => source.pick(
+                None,
+                |p| p.orientation,
+                (scene, "12.11.3.1", "orientation"),
+                "orientation",
+            ),
+            (None, None) => Ok(Orientation::IraUp),
+        }
     };
-    let orientation = || Orientation::parse(&a.orientation).map_err(|e| Usage(e.to_string()));
+    let flag_si = |flag: &'static str, v: &Option<String>, d: Dimension, unit: &'static str| {
+        v.as_deref().map(|t| si(flag, t, d, unit))
+    };
+    let flag_list = |flag: &'static str, v: &Option<String>, d: Dimension, unit: &'static str| {
+        v.as_deref().map(|t| list(flag, t, d, unit))
+    };
+    let revolutions = || source.or(a.revolutions.map(Ok), |p| p.revolutions, 1.0);
     Ok(match a.scene {
         SceneName::Drift => Scene::Drift {
-            orientation: orientation()?,
-            duration: duration("drift")?,
+            orientation: orientation("the drift scene")?,
+            duration: source.pick(
+                flag_si("duration", &a.duration, D::TIME, "s"),
+                |p| p.duration,
+                ("the drift scene", "12.11.3.1", "record length"),
+                "duration",
+            )?,
         },
         SceneName::ScaleFactor => Scene::ScaleFactor {
-            rates: list(
+            rates: source.pick(
+                flag_list("rates", &a.rates, D::ANGULAR_RATE, "deg/s"),
+                |p| p.rates.clone(),
+                ("the scale-factor scene", "12.9.3.1", "nominal input rate"),
                 "rates",
-                required("rates", &a.rates, "scale-factor")?,
-                D::ANGULAR_RATE,
-                "deg/s",
             )?,
-            revolutions: a.revolutions,
-            measurements: a.measurements,
+            revolutions: revolutions()?,
+            measurements: source.or(a.measurements.map(Ok), |p| p.measurements, 1)?,
             zero_rate_runs: a.zero_rate_runs,
             zero_rate_duration: si("zero-rate-duration", &a.zero_rate_duration, D::TIME, "s")?,
             tilt: si("table-tilt", &a.table_tilt, D::ANGLE, "deg")?,
         },
         SceneName::Misalignment => Scene::Misalignment {
-            table_rate: si(
+            table_rate: source.pick(
+                flag_si("table-rate", &a.table_rate, D::ANGULAR_RATE, "deg/s"),
+                |p| p.table_rate,
+                ("the misalignment scene", "12.12.3.1", "positive table rate"),
                 "table-rate",
-                required("table-rate", &a.table_rate, "misalignment")?,
-                D::ANGULAR_RATE,
-                "deg/s",
             )?,
-            revolutions: a.revolutions,
+            revolutions: revolutions()?,
         },
         SceneName::Temperature => Scene::Temperature {
-            orientation: orientation()?,
-            legs: profile(required("profile", &a.profile, "temperature")?)?,
+            orientation: orientation("the temperature scene")?,
+            legs: source.pick(
+                a.profile.as_deref().map(profile),
+                |p| p.legs.clone(),
+                ("the temperature scene", "12.11.3.3.2", "ramp rate"),
+                "profile",
+            )?,
         },
         SceneName::Tilt => Scene::Tilt {
-            tilts: list(
+            tilts: source.pick(
+                flag_list("tilts", &a.tilts, D::ANGLE, "deg"),
+                |p| p.tilts.clone(),
+                (
+                    "the tilt scene",
+                    "12.9.3.2.2",
+                    "table axis angle to vertical",
+                ),
                 "tilts",
-                required("tilts", &a.tilts, "tilt")?,
-                D::ANGLE,
-                "deg",
             )?,
             dwell: si("dwell", &a.dwell, D::TIME, "s")?,
         },
         SceneName::TurnOn => Scene::TurnOn {
-            table_rate: si(
+            table_rate: source.pick(
+                flag_si("table-rate", &a.table_rate, D::ANGULAR_RATE, "deg/s"),
+                |p| p.table_rate,
+                ("the turn-on scene", "12.5.3", "table rate"),
                 "table-rate",
-                required("table-rate", &a.table_rate, "turn-on")?,
-                D::ANGULAR_RATE,
-                "deg/s",
             )?,
-            duration: duration("turn-on")?,
+            duration: required_flag("duration", &a.duration, "turn-on", source)
+                .and_then(|t| Ok(si("duration", t, D::TIME, "s")?))?,
         },
         SceneName::TransferFunction => Scene::TransferFunction {
             amplitude: si(
                 "amplitude",
-                required("amplitude", &a.amplitude, "transfer-function")?,
+                required_flag("amplitude", &a.amplitude, "transfer-function", source)?,
                 D::ANGULAR_RATE,
                 "deg/s",
             )?,
             frequencies: list(
                 "frequencies",
-                required("frequencies", &a.frequencies, "transfer-function")?,
+                required_flag("frequencies", &a.frequencies, "transfer-function", source)?,
                 D::FREQUENCY,
                 "Hz",
             )?,
@@ -355,27 +451,32 @@ fn scene(a: &RunArgs) -> Result<Scene, Usage> {
     })
 }
 
-fn coefficients(a: &RunArgs, sample_rate: f64) -> Result<Coefficients, Usage> {
-    let vref = match &a.reference_voltage {
-        Some(t) => Some(si("reference-voltage", t, Dimension::VOLTAGE, "V")?),
-        None => None,
+/// A flag the specification has no blank for: required with or without `--spec`.
+fn required_flag<'a>(
+    flag: &str,
+    v: &'a Option<String>,
+    scene: &str,
+    source: &Source,
+) -> Result<&'a str, Setup> {
+    v.as_deref().ok_or_else(|| {
+        let why = if source.spec.is_some() {
+            " (its setup clause states no such parameter)"
+        } else {
+            ""
+        };
+        Setup::Usage(format!("--{flag} is required for the {scene} scene{why}"))
+    })
+}
+
+fn coefficients(
+    a: &RunArgs,
+    sample_rate: f64,
+    device: Option<Coefficients>,
+) -> Result<Coefficients, Usage> {
+    let mut c = match device {
+        Some(c) => c,
+        None => explicit_device(a, sample_rate)?,
     };
-    let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
-    let output = OutputType::from_name(&a.output_type, vref, kr, 1.0 / sample_rate)
-        .map_err(|e| Usage(format!("--output-type: {e}")))?;
-    let s0 = match (&output, &a.scale_factor) {
-        (OutputType::Rate, None) => 1.0,
-        (_, Some(t)) => {
-            text::scale_factor(&output, t).map_err(|e| Usage(format!("--scale-factor: {e}")))?
-        }
-        (_, None) => {
-            return Err(Usage(format!(
-                "--scale-factor is required for a {} output",
-                a.output_type
-            )));
-        }
-    };
-    let mut c = Coefficients::ideal(output, s0);
     text::apply_coefficients(&mut c, &a.coefficients)
         .map_err(|e| Usage(format!("--coefficients: {e}")))?;
     text::apply_noise(&mut c, &a.noise).map_err(|e| Usage(format!("--noise: {e}")))?;
@@ -384,6 +485,52 @@ fn coefficients(a: &RunArgs, sample_rate: f64) -> Result<Coefficients, Usage> {
     }
     c.validate().map_err(|e| Usage(e.to_string()))?;
     Ok(c)
+}
+
+/// The ideal device of `--output-type` and `--scale-factor`.
+fn explicit_device(a: &RunArgs, sample_rate: f64) -> Result<Coefficients, Usage> {
+    let vref = match &a.reference_voltage {
+        Some(t) => Some(si("reference-voltage", t, Dimension::VOLTAGE, "V")?),
+        None => None,
+    };
+    let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
+    let output_type = a.output_type.as_deref().unwrap_or("rate");
+    let output = OutputType::from_name(output_type, vref, kr, 1.0 / sample_rate)
+        .map_err(|e| Usage(format!("--output-type: {e}")))?;
+    let s0 = match (&output, &a.scale_factor) {
+        (OutputType::Rate, None) => 1.0,
+        (_, Some(t)) => {
+            text::scale_factor(&output, t).map_err(|e| Usage(format!("--scale-factor: {e}")))?
+        }
+        (_, None) => {
+            return Err(Usage(format!(
+                "--scale-factor is required for a {output_type} output"
+            )));
+        }
+    };
+    Ok(Coefficients::ideal(output, s0))
+}
+
+/// Reads and binds a specification; one with errors is refused with its diagnostics (printed to
+/// standard error), exit 1; an unreadable file is exit 2.
+pub(super) fn load_spec(path: &Path) -> Result<Spec, ExitCode> {
+    let name = path.display().to_string();
+    let bytes = fs::read(path).map_err(|e| {
+        eprintln!("error: cannot read {name}: {e}");
+        ExitCode::from(EXIT_USAGE)
+    })?;
+    let report = check::check(&name, &bytes, check::Options::default());
+    if report.worst() == Some(Severity::Error) {
+        eprint!("{}", crate::report::human(&report, false));
+        eprintln!("error: {name} has errors; it does not describe a device");
+        return Err(ExitCode::from(EXIT_FINDINGS));
+    }
+    spec::load(&name, &bytes, spec::Limits::default())
+        .spec
+        .ok_or_else(|| {
+            eprintln!("error: {name} could not be bound");
+            ExitCode::from(EXIT_FINDINGS)
+        })
 }
 
 /// The CSV columns of a scene beyond time, rate, output and true rate.
@@ -574,6 +721,99 @@ fn modeled(sim: &Simulation) -> String {
     terms.join(", ")
 }
 
+/// The simulation of a run: from the flags alone, or from a specification completed by the flags.
+fn prepare(a: &RunArgs, spec: Option<&Spec>) -> Result<(Simulation, Unit, Option<Device>), Setup> {
+    let params = match spec {
+        Some(s) => Some(SceneParameters::from_spec(s).map_err(|e| Setup::Findings(e.to_string()))?),
+        None => None,
+    };
+    let source = Source {
+        spec: params.as_ref(),
+    };
+    let drift = matches!(a.scene, SceneName::Drift);
+    let sample_rate = source.pick(
+        a.sample_rate
+            .as_deref()
+            .map(|t| si("sample-rate", t, Dimension::FREQUENCY, "Hz")),
+        |p| {
+            spec.filter(|_| drift)
+                .and_then(SceneParameters::drift_sample_rate)
+                .or(p.sample_rate)
+        },
+        if drift {
+            ("the drift scene", "12.11.3.1", "sample interval")
+        } else {
+            ("the scene", "X.5.5.6.data_rate", "data rate")
+        },
+        "sample-rate",
+    )?;
+    let device = match spec {
+        Some(s) => Some(
+            Device::from_spec(s, 1.0 / sample_rate).map_err(|e| Setup::Findings(e.to_string()))?,
+        ),
+        None => None,
+    };
+    let c = coefficients(
+        a,
+        sample_rate,
+        device.as_ref().map(|d| d.coefficients.clone()),
+    )?;
+    let unit = Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE)
+        .map_err(|e| Usage(format!("--unit: {e}")))?;
+    let flag_si = |flag: &'static str, v: &Option<String>, d: Dimension, unit: &'static str| {
+        v.as_deref().map(|t| si(flag, t, d, unit))
+    };
+    let latitude_flag = flag_si("latitude", &a.latitude, Dimension::ANGLE, "deg");
+    // The earth rate a drift run sees depends on the site: a specification must state it.
+    let latitude = if drift && spec.is_some() {
+        source.pick(
+            latitude_flag,
+            |p| p.latitude,
+            ("the drift scene", "X.11.latitude", "latitude"),
+            "latitude",
+        )?
+    } else {
+        source.or(latitude_flag, |p| p.latitude, 0.0)?
+    };
+    let celsius = |flag: &'static str, t: &Option<String>| {
+        t.as_deref().map(|t| {
+            quantity(flag, t, Dimension::TEMPERATURE, "degC")
+                .map(|q| q.si() - 273.15)
+                .map_err(Usage)
+        })
+    };
+    let conditions = Conditions {
+        latitude,
+        temperature_c: source.or(
+            celsius("temperature", &a.temperature),
+            |p| {
+                p.start_temperature_c
+                    .filter(|_| matches!(a.scene, SceneName::Temperature))
+            },
+            25.0,
+        )?,
+        reference_temperature_c: source.or(
+            celsius("reference-temperature", &a.reference_temperature),
+            |p| p.reference_temperature_c,
+            25.0,
+        )?,
+        ..Conditions::default()
+    };
+    let quantization = match a.quantize {
+        QuantizeMode::WhiteAngle => Quantization::WhiteAngleNoise,
+        QuantizeMode::Word => Quantization::OutputWord,
+    };
+    let sim = Simulation::new(
+        &c,
+        &scene(a, &source)?,
+        &conditions,
+        sample_rate,
+        quantization,
+    )
+    .map_err(|e| Usage(e.to_string()))?;
+    Ok((sim, unit, device))
+}
+
 /// Runs `cvgspec simulate`.
 pub fn run(args: SimulateArgs) -> ExitCode {
     if let Some(command) = args.command {
@@ -582,42 +822,40 @@ pub fn run(args: SimulateArgs) -> ExitCode {
         };
     }
     let a = args.run;
-    let prepared = (|| -> Result<(Simulation, Unit), Usage> {
-        let rate_text = a
-            .sample_rate
-            .as_deref()
-            .ok_or_else(|| Usage("--sample-rate is required".to_owned()))?;
-        let sample_rate = si("sample-rate", rate_text, Dimension::FREQUENCY, "Hz")?;
-        let c = coefficients(&a, sample_rate)?;
-        let unit = Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE)
-            .map_err(|e| Usage(format!("--unit: {e}")))?;
-        let latitude = si("latitude", &a.latitude, Dimension::ANGLE, "deg")?;
-        let kelvin = |flag: &str, t: &str| -> Result<f64, Usage> {
-            quantity(flag, t, Dimension::TEMPERATURE, "degC")
-                .map(|q| q.si() - 273.15)
-                .map_err(Usage)
-        };
-        let conditions = Conditions {
-            latitude,
-            temperature_c: kelvin("temperature", &a.temperature)?,
-            reference_temperature_c: kelvin("reference-temperature", &a.reference_temperature)?,
-            ..Conditions::default()
-        };
-        let quantization = match a.quantize {
-            QuantizeMode::WhiteAngle => Quantization::WhiteAngleNoise,
-            QuantizeMode::Word => Quantization::OutputWord,
-        };
-        let sim = Simulation::new(&c, &scene(&a)?, &conditions, sample_rate, quantization)
-            .map_err(|e| Usage(e.to_string()))?;
-        Ok((sim, unit))
-    })();
-    let (sim, unit) = match prepared {
+    let spec = match &a.spec {
+        Some(path) => match load_spec(path) {
+            Ok(s) => Some(s),
+            Err(code) => return code,
+        },
+        None => None,
+    };
+    let prepared = prepare(&a, spec.as_ref());
+    let (sim, unit, device) = match prepared {
         Ok(p) => p,
-        Err(Usage(m)) => {
+        Err(Setup::Usage(m)) => {
             eprintln!("error: {m}");
             return ExitCode::from(EXIT_USAGE);
         }
+        Err(Setup::Findings(m)) => {
+            eprintln!("error: {m}");
+            return ExitCode::from(EXIT_FINDINGS);
+        }
     };
+    if let (Some(d), Some(path)) = (&device, &a.spec) {
+        let terms: Vec<String> = d
+            .modeled
+            .iter()
+            .map(|t| match t.statistic {
+                Some(st) => format!("{} ({}, {})", t.symbol, t.clause, st.canonical()),
+                None => format!("{} ({})", t.symbol, t.clause),
+            })
+            .collect();
+        eprintln!(
+            "device at the stated limits of {}: {}",
+            path.display(),
+            terms.join(", ")
+        );
+    }
     let summary = format!(
         "{} scene, {} samples; modeled: {}",
         sim.scene().name(),
