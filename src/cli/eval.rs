@@ -1,6 +1,7 @@
 //! `cvgspec eval`: the 8.3 model equation at one operating point, each term's contribution, and the
 //! worst case over stated ranges.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, ValueEnum};
@@ -8,12 +9,14 @@ use serde_json::{Value, json};
 
 use super::simulate::quantity;
 use super::{EXIT_FINDINGS, EXIT_USAGE};
+use crate::device::{self, Device, SceneParameters};
 use crate::model::text;
 use crate::model::{
     Coefficients, EnvironmentRange, Evaluation, ModelError, OutputType, Variable, WorstCase,
     worst_case,
 };
 use crate::quantity::{Dimension, Range, Unit, format_sig};
+use crate::spec::Spec;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum Format {
@@ -24,12 +27,18 @@ enum Format {
 /// Evaluate the 8.3 model equation for explicit coefficients.
 #[derive(Debug, Args)]
 pub struct EvalArgs {
-    /// The 8.3 coefficients: "DF=1 deg/h, epsK0=300 ppm, ThetaY=0.5 mrad, DT=0.01 deg/h/degC, …".
+    /// A specification: evaluate the device at every stated limit (--coefficients then override
+    /// single terms).
+    #[arg(conflicts_with_all = ["output_type", "scale_factor", "reference_voltage"])]
+    spec: Option<PathBuf>,
+    /// The 8.3 coefficients: "DF=1 deg/h, epsK0=300 ppm, ThetaY=0.5 mrad, DT=0.01 deg/h/degC, …"
+    /// (required without a specification).
+    #[arg(long, required_unless_present = "spec")]
+    coefficients: Option<String>,
+    /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, rate
+    /// [default: rate].
     #[arg(long)]
-    coefficients: String,
-    /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, rate.
-    #[arg(long, default_value = "rate")]
-    output_type: String,
+    output_type: Option<String>,
     /// S0, the nominal scale factor ("0.1 (deg/s)/V", "0.01 (deg/s)/LSB", "1e-4 deg/LSB").
     #[arg(long)]
     scale_factor: Option<String>,
@@ -48,9 +57,10 @@ pub struct EvalArgs {
     /// Ranges to take the worst case over: "temperature=-40 .. 85 degC; rate=-100 .. 100 deg/s; accel=-10 .. 10 g".
     #[arg(long)]
     range: Option<String>,
-    /// The temperature at which ΔT = 0.
-    #[arg(long, default_value = "25 degC")]
-    reference_temperature: String,
+    /// The temperature at which ΔT = 0 [default: the specification's 5.3.2.2.1 reference
+    /// temperature, else 25 degC].
+    #[arg(long)]
+    reference_temperature: Option<String>,
     /// Unit of rate terms.
     #[arg(long, default_value = "deg/h")]
     unit: String,
@@ -59,7 +69,51 @@ pub struct EvalArgs {
     format: Format,
 }
 
-fn setup(a: &EvalArgs) -> Result<(Coefficients, f64, Unit), String> {
+fn setup(a: &EvalArgs, spec: Option<&Spec>) -> Result<(Coefficients, f64, Unit), Setup> {
+    let si = |flag: &str, t: &str, d: Dimension, u: &str| {
+        quantity(flag, t, d, u).map(|q| q.si_difference())
+    };
+    let interval = si("interval", &a.interval, Dimension::TIME, "s")?;
+    let mut c = match spec {
+        Some(s) => {
+            Device::from_spec(s, device::data_interval(s).unwrap_or(interval))
+                .map_err(|e| Setup::Findings(e.to_string()))?
+                .coefficients
+        }
+        None => explicit_device(a, interval)?,
+    };
+    if let Some(t) = &a.coefficients {
+        text::apply_coefficients(&mut c, t).map_err(|e| format!("--coefficients: {e}"))?;
+    }
+    c.validate().map_err(|e| e.to_string())?;
+    let reference = match (&a.reference_temperature, spec) {
+        (Some(t), _) => quantity("reference-temperature", t, Dimension::TEMPERATURE, "degC")?.si(),
+        (None, Some(s)) => SceneParameters::from_spec(s)
+            .map_err(|e| Setup::Findings(e.to_string()))?
+            .reference_temperature_c
+            .map_or(298.15, |t| t + 273.15),
+        (None, None) => 298.15,
+    };
+    let unit =
+        Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE).map_err(|e| format!("--unit: {e}"))?;
+    Ok((c, reference, unit))
+}
+
+/// Why a run could not be set up: a bad argument (exit 2) or a specification that does not
+/// describe a device (exit 1).
+enum Setup {
+    Usage(String),
+    Findings(String),
+}
+
+impl From<String> for Setup {
+    fn from(m: String) -> Setup {
+        Setup::Usage(m)
+    }
+}
+
+/// The ideal device of `--output-type` and `--scale-factor`.
+fn explicit_device(a: &EvalArgs, interval: f64) -> Result<Coefficients, String> {
     let si = |flag: &str, t: &str, d: Dimension, u: &str| {
         quantity(flag, t, d, u).map(|q| q.si_difference())
     };
@@ -68,8 +122,8 @@ fn setup(a: &EvalArgs) -> Result<(Coefficients, f64, Unit), String> {
         None => None,
     };
     let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
-    let interval = si("interval", &a.interval, Dimension::TIME, "s")?;
-    let output = OutputType::from_name(&a.output_type, vref, kr, interval)
+    let output_type = a.output_type.as_deref().unwrap_or("rate");
+    let output = OutputType::from_name(output_type, vref, kr, interval)
         .map_err(|e| format!("--output-type: {e}"))?;
     let s0 = match (&output, &a.scale_factor) {
         (OutputType::Rate, None) => 1.0,
@@ -78,25 +132,11 @@ fn setup(a: &EvalArgs) -> Result<(Coefficients, f64, Unit), String> {
         }
         (_, None) => {
             return Err(format!(
-                "--scale-factor is required for a {} output",
-                a.output_type
+                "--scale-factor is required for a {output_type} output"
             ));
         }
     };
-    let mut c = Coefficients::ideal(output, s0);
-    text::apply_coefficients(&mut c, &a.coefficients)
-        .map_err(|e| format!("--coefficients: {e}"))?;
-    c.validate().map_err(|e| e.to_string())?;
-    let reference = quantity(
-        "reference-temperature",
-        &a.reference_temperature,
-        Dimension::TEMPERATURE,
-        "degC",
-    )?
-    .si();
-    let unit =
-        Unit::parse_for(&a.unit, Dimension::ANGULAR_RATE).map_err(|e| format!("--unit: {e}"))?;
-    Ok((c, reference, unit))
+    Ok(Coefficients::ideal(output, s0))
 }
 
 /// The ranges of `--range`: `NAME=LOW .. HIGH UNIT` separated by ';'.
@@ -252,11 +292,22 @@ fn human(r: &Value) -> String {
 
 /// Runs `cvgspec eval`.
 pub fn run(a: EvalArgs) -> ExitCode {
-    let (c, reference, unit) = match setup(&a) {
+    let spec = match &a.spec {
+        Some(path) => match super::simulate::load_spec(path) {
+            Ok(s) => Some(s),
+            Err(code) => return code,
+        },
+        None => None,
+    };
+    let (c, reference, unit) = match setup(&a, spec.as_ref()) {
         Ok(v) => v,
-        Err(m) => {
+        Err(Setup::Usage(m)) => {
             eprintln!("error: {m}");
             return ExitCode::from(EXIT_USAGE);
+        }
+        Err(Setup::Findings(m)) => {
+            eprintln!("error: {m}");
+            return ExitCode::from(EXIT_FINDINGS);
         }
     };
     let prepared = text::inputs(&a.input, reference)
