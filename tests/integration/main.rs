@@ -3,6 +3,7 @@
 mod bad_inputs;
 mod common;
 mod consistency;
+mod device;
 mod new_template;
 mod readme;
 mod render;
