@@ -1,8 +1,8 @@
 //! `cvgspec check`: loading, binding, traceability and the release rules, gathered into one report
 //! per file.
 
-mod resonator;
 pub mod consistency;
+mod resonator;
 pub mod rules;
 pub mod testability;
 

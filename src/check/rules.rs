@@ -3,7 +3,6 @@
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::spec::Spec;
-use crate::standard::Part;
 
 /// One rule.
 #[derive(Clone, Copy, Debug)]
@@ -340,7 +339,7 @@ pub fn rule_of(code: &str) -> Option<&'static Rule> {
 pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
     spec.empty
         .iter()
-        .filter(|e| !(e.clause.part == Part::Project && e.path.starts_with("project.")))
+        .filter(|e| !e.is_optional())
         .filter(|e| {
             crate::spec::layout::clause_at(&e.path)
                 .and_then(|c| spec.clauses.get(&c.id))

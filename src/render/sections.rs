@@ -174,7 +174,7 @@ pub fn sections(
         filled.entry(f.clause.id.as_str()).or_default().push(f);
     }
     let mut empty: BTreeMap<&str, Vec<&crate::spec::EmptyBlank>> = BTreeMap::new();
-    for e in &spec.empty {
+    for e in spec.empty.iter().filter(|e| !e.is_optional()) {
         empty.entry(e.clause.id.as_str()).or_default().push(e);
     }
     let mut out = Vec::new();
@@ -224,7 +224,10 @@ pub fn sections(
 pub fn stated(spec: &Spec, c: &Clause) -> bool {
     spec.clauses.contains_key(&c.id)
         || spec.values.iter().any(|f| f.clause.id == c.id)
-        || spec.empty.iter().any(|e| e.clause.id == c.id)
+        || spec
+            .empty
+            .iter()
+            .any(|e| !e.is_optional() && e.clause.id == c.id)
 }
 
 #[cfg(test)]

@@ -105,6 +105,14 @@ pub struct EmptyBlank {
     pub location: Location,
 }
 
+impl EmptyBlank {
+    /// Whether leaving this blank empty is allowed even in a release: the project parameters under
+    /// `project` (the standard asks for none of them; each only serves the checks that need it).
+    pub fn is_optional(&self) -> bool {
+        self.clause.part == crate::standard::Part::Project && self.path.starts_with("project.")
+    }
+}
+
 /// The result of loading: the bound document, if the file could be parsed, and every finding.
 #[derive(Debug)]
 pub struct Loaded {

@@ -59,7 +59,7 @@ fn stated() -> [Stated; 3] {
             df: 0.01 * DEG / HOUR,
             n: 0.0007 * DEG / 60.0,
             b: 0.003 * DEG / HOUR,
-            k: 0.0005 * DEG / HOUR / 60.0,
+            k: 0.002 * DEG / HOUR / 60.0,
             q: 0.2 * DEG / HOUR,
             alpha: 100e-6,
         },
