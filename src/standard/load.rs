@@ -589,7 +589,13 @@ fn build(
         }
     }
 
+    let index = clauses
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.id.clone(), i))
+        .collect();
     Ok(Catalog {
+        index,
         standard: lists.standard,
         clauses,
         compliance,

@@ -253,6 +253,10 @@ pub struct Catalog {
     pub notes: Vec<Note>,
     /// Links the trace adds to Annex C to apply those resolutions.
     pub trace_links: Vec<TraceLink>,
+    /// Position of each clause in `clauses` by id, built once with the catalog: `clause` is called
+    /// for every clause by the trace and the renderer.
+    #[serde(skip)]
+    index: std::collections::HashMap<String, usize>,
 }
 
 /// The catalog, parsed once from the embedded data.
@@ -266,7 +270,7 @@ pub fn catalog() -> &'static Catalog {
 impl Catalog {
     /// The clause with this id.
     pub fn clause(&self, id: &str) -> Option<&Clause> {
-        self.clauses.iter().find(|c| c.id == id)
+        self.index.get(id).map(|&i| &self.clauses[i])
     }
 
     /// The clause whose node is at `path`.
