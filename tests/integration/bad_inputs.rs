@@ -1,127 +1,19 @@
-//! The bad-input corpus (tests/bad-inputs/): every case gives its expected exit code and diagnostic
-//! codes, never a panic (exit 101) or a signal, never a hang, and leaves its input unchanged.
-//!
-//! tests/bad-inputs/cases.txt lists the cases, one a line:
-//! `FILE COMMAND EXIT CODES [MESSAGE…]`, where FILE is a file of the directory or `gen:NAME` (a large
-//! input generated here, into a temporary directory, rather than committed), COMMAND is `check`,
-//! `check-release` or `allan` (`cvgspec analyze allan --sample-rate 100`), CODES the comma-separated
-//! diagnostic codes of `check --format json` (as a set; `-` for none or for `analyze`), and MESSAGE a
-//! fragment the output must contain.
+//! The bad-input corpus (tests/bad-inputs/, format in tests/integration/bad_corpus.rs): every case
+//! gives its expected exit code and diagnostic codes, never a panic (exit 101) or a signal, never a
+//! hang, and leaves its input unchanged.
 
 use std::collections::BTreeSet;
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use super::bad_corpus::{cases, codes_of, dir};
 use super::common::root;
 
 /// Long enough for a debug build on a loaded two-core machine to refuse any case (each is refused
 /// by a budget that counts, within a second on release); short enough that a hang fails the test
 /// instead of stalling CI.
 const HANG: Duration = Duration::from_secs(120);
-
-struct Case {
-    file: String,
-    command: String,
-    exit: i32,
-    codes: BTreeSet<String>,
-    message: Option<String>,
-}
-
-fn cases() -> Vec<Case> {
-    let text = std::fs::read_to_string(dir().join("cases.txt")).expect("cases.txt exists");
-    text.lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'))
-        .map(|l| {
-            let mut words = l.split_whitespace();
-            let mut next = || words.next().unwrap_or_else(|| panic!("short line: {l}"));
-            let file = next().to_owned();
-            let command = next().to_owned();
-            let exit = next()
-                .parse()
-                .unwrap_or_else(|_| panic!("bad exit code: {l}"));
-            let codes = match next() {
-                "-" => BTreeSet::new(),
-                c => c.split(',').map(str::to_owned).collect(),
-            };
-            let rest: Vec<&str> = words.collect();
-            Case {
-                file,
-                command,
-                exit,
-                codes,
-                message: (!rest.is_empty()).then(|| rest.join(" ")),
-            }
-        })
-        .collect()
-}
-
-fn dir() -> PathBuf {
-    root().join("tests/bad-inputs")
-}
-
-/// The large inputs, generated rather than committed.
-fn generate(name: &str, tmp: &Path) -> PathBuf {
-    let path = tmp.join(format!("{name}.yaml"));
-    let mut f = std::io::BufWriter::new(std::fs::File::create(&path).unwrap());
-    match name {
-        // 50 MB: a valid document padded with a long comment.
-        "50mb" => {
-            f.write_all(b"document:\n  title: big\n").unwrap();
-            let line = [b'#'; 1023];
-            for _ in 0..50 * 1024 {
-                f.write_all(&line).unwrap();
-                f.write_all(b"\n").unwrap();
-            }
-        }
-        // 1,000,000 items in one flow list (2 MB: under the byte limit, so the node budget refuses it).
-        "million-items" => {
-            f.write_all(b"document:\n  title: [").unwrap();
-            for i in 0..1_000_000 {
-                f.write_all(if i == 0 { b"1" } else { b",1" }).unwrap();
-            }
-            f.write_all(b"]\n").unwrap();
-        }
-        // 1,000,000 items as a top-level block list, one a line (4 MB: just under the byte limit).
-        "million-lines" => {
-            for _ in 0..1_000_000 {
-                f.write_all(b"- 1\n").unwrap();
-            }
-        }
-        // 10,000 levels of flow lists.
-        "deep-flow" => {
-            f.write_all(b"a: ").unwrap();
-            f.write_all(&[b'['; 10_000]).unwrap();
-            f.write_all(&[b']'; 10_000]).unwrap();
-            f.write_all(b"\n").unwrap();
-        }
-        // 10,000 levels of flow mappings (block mappings that deep would need 50 MB of indentation).
-        "deep-map" => {
-            f.write_all(b"a: ").unwrap();
-            for _ in 0..10_000 {
-                f.write_all(b"{k: ").unwrap();
-            }
-            f.write_all(b"1").unwrap();
-            f.write_all(&[b'}'; 10_000]).unwrap();
-            f.write_all(b"\n").unwrap();
-        }
-        // Billion laughs: 10 levels of 10 aliases each, 10¹⁰ strings if expanded.
-        "laughs" => {
-            f.write_all(b"a0: &a0 [lol,lol,lol,lol,lol,lol,lol,lol,lol,lol]\n")
-                .unwrap();
-            for i in 1..10 {
-                let p = i - 1;
-                let refs = vec![format!("*a{p}"); 10].join(",");
-                writeln!(f, "a{i}: &a{i} [{refs}]").unwrap();
-            }
-        }
-        _ => panic!("unknown generated case {name}"),
-    }
-    f.flush().unwrap();
-    path
-}
 
 struct Outcome {
     code: Option<i32>,
@@ -177,18 +69,6 @@ fn run(args: &[&str]) -> Outcome {
     }
 }
 
-fn codes_of(stdout: &str) -> BTreeSet<String> {
-    let v: serde_json::Value = serde_json::from_str(stdout)
-        .unwrap_or_else(|e| panic!("check --format json printed no JSON ({e}): {stdout}"));
-    v["files"]
-        .as_array()
-        .expect("files")
-        .iter()
-        .flat_map(|f| f["diagnostics"].as_array().expect("diagnostics"))
-        .map(|d| d["code"].as_str().expect("code").to_owned())
-        .collect()
-}
-
 /// A cheap fingerprint of a file's bytes (FNV-1a) and its length, to prove it unchanged.
 fn fingerprint(path: &Path) -> Option<(u64, usize)> {
     let bytes = std::fs::read(path).ok()?;
@@ -205,19 +85,10 @@ fn every_bad_input_gives_its_exit_code_and_codes() {
     let all = cases();
     assert!(all.len() >= 35, "the corpus lost cases: {}", all.len());
     for case in &all {
-        let path = match case.file.strip_prefix("gen:") {
-            Some(name) => generate(name, tmp.path()),
-            None => dir().join(&case.file),
-        };
+        let path = case.path(tmp.path());
         let before = fingerprint(&path);
         let p = path.to_string_lossy().into_owned();
-        let args: Vec<&str> = match case.command.as_str() {
-            "check" => vec!["check", "--format", "json", &p],
-            "check-release" => vec!["check", "--release", "--format", "json", &p],
-            "allan" => vec!["analyze", "allan", "--sample-rate", "100", &p],
-            other => panic!("unknown command {other}"),
-        };
-        let out = run(&args);
+        let out = run(&case.args(&p));
         assert_ne!(
             out.code,
             Some(101),
@@ -235,7 +106,7 @@ fn every_bad_input_gives_its_exit_code_and_codes() {
         if out.code != Some(case.exit) {
             problems.push(format!("exit {:?}, expected {}", out.code, case.exit));
         }
-        if case.command.starts_with("check") && out.code != Some(2) {
+        if case.has_codes() && out.code != Some(2) {
             let codes = codes_of(&out.stdout);
             if codes != case.codes {
                 problems.push(format!("codes {codes:?}, expected {:?}", case.codes));
@@ -284,4 +155,35 @@ fn unreadable_path_and_bad_arguments_exit_2() {
     let bad = run(&["check", "--format", "xml", "x.yaml"]);
     assert_eq!(bad.code, Some(2));
     assert!(bad.stdout.is_empty());
+}
+
+/// An output that cannot be written (its directory is a regular file, which stops root too) is
+/// exit 2 with the path in the message, and nothing is left behind.
+#[test]
+fn an_unwritable_output_exits_2_and_leaves_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let blocker = tmp.path().join("file");
+    std::fs::write(&blocker, "not a directory").unwrap();
+    let under = blocker.join("out");
+    let u = under.to_string_lossy().into_owned();
+    let render = run(&["render", "examples/tactical-mems-digital.yaml", "--out", &u]);
+    assert_eq!(render.code, Some(2), "{}", render.stderr);
+    assert!(render.stderr.contains(&u), "{}", render.stderr);
+    let csv = blocker.join("record.csv");
+    let c = csv.to_string_lossy().into_owned();
+    let simulate = run(&[
+        "simulate",
+        "--noise",
+        "N=0.1 deg/sqrt(h)",
+        "--duration",
+        "1 s",
+        "--sample-rate",
+        "10",
+        "-o",
+        &c,
+    ]);
+    assert_eq!(simulate.code, Some(2), "{}", simulate.stderr);
+    let left: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().collect();
+    assert_eq!(left.len(), 1, "only the blocking file remains");
+    assert_eq!(std::fs::read(&blocker).unwrap(), b"not a directory");
 }

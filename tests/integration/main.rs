@@ -1,5 +1,6 @@
 //! All integration tests in one binary (one link instead of many).
 
+mod bad_corpus;
 mod bad_inputs;
 mod common;
 mod consistency;
