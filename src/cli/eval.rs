@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
+use super::output_stage::OutputStageArgs;
 use super::simulate::quantity;
 use super::{EXIT_FINDINGS, EXIT_USAGE};
 use crate::device::{self, Device, SceneParameters};
@@ -35,19 +36,8 @@ pub struct EvalArgs {
     /// (required without a specification).
     #[arg(long, required_unless_present = "spec")]
     coefficients: Option<String>,
-    /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, rate
-    /// [default: rate].
-    #[arg(long)]
-    output_type: Option<String>,
-    /// S0, the nominal scale factor ("0.1 (deg/s)/V", "0.01 (deg/s)/LSB", "1e-4 deg/LSB").
-    #[arg(long)]
-    scale_factor: Option<String>,
-    /// Vref of a ratiometric output.
-    #[arg(long)]
-    reference_voltage: Option<String>,
-    /// Kr of a ratiometric output.
-    #[arg(long, default_value = "0")]
-    kr: String,
+    #[command(flatten)]
+    stage: OutputStageArgs,
     /// Δt between output words of a whole-angle output.
     #[arg(long, default_value = "1s")]
     interval: String,
@@ -80,7 +70,7 @@ fn setup(a: &EvalArgs, spec: Option<&Spec>) -> Result<(Coefficients, f64, Unit),
                 .map_err(|e| Setup::Findings(e.to_string()))?
                 .coefficients
         }
-        None => explicit_device(a, interval)?,
+        None => a.stage.ideal_device(interval)?,
     };
     if let Some(t) = &a.coefficients {
         text::apply_coefficients(&mut c, t).map_err(|e| format!("--coefficients: {e}"))?;
@@ -110,33 +100,6 @@ impl From<String> for Setup {
     fn from(m: String) -> Setup {
         Setup::Usage(m)
     }
-}
-
-/// The ideal device of `--output-type` and `--scale-factor`.
-fn explicit_device(a: &EvalArgs, interval: f64) -> Result<Coefficients, String> {
-    let si = |flag: &str, t: &str, d: Dimension, u: &str| {
-        quantity(flag, t, d, u).map(|q| q.si_difference())
-    };
-    let vref = match &a.reference_voltage {
-        Some(t) => Some(si("reference-voltage", t, Dimension::VOLTAGE, "V")?),
-        None => None,
-    };
-    let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
-    let output_type = a.output_type.as_deref().unwrap_or("rate");
-    let output = OutputType::from_name(output_type, vref, kr, interval)
-        .map_err(|e| format!("--output-type: {e}"))?;
-    let s0 = match (&output, &a.scale_factor) {
-        (OutputType::Rate, None) => 1.0,
-        (_, Some(t)) => {
-            text::scale_factor(&output, t).map_err(|e| format!("--scale-factor: {e}"))?
-        }
-        (_, None) => {
-            return Err(format!(
-                "--scale-factor is required for a {output_type} output"
-            ));
-        }
-    };
-    Ok(Coefficients::ideal(output, s0))
 }
 
 /// The ranges of `--range`: `NAME=LOW .. HIGH UNIT` separated by ';'.

@@ -8,6 +8,7 @@ mod catalog;
 mod check;
 mod eval;
 mod new;
+mod output_stage;
 mod render;
 mod schema;
 mod simulate;

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Subcommand, ValueEnum};
 
+use super::output_stage::OutputStageArgs;
 use super::{EXIT_FINDINGS, EXIT_USAGE};
 use crate::check;
 use crate::device::{self, Device, SceneParameters};
@@ -87,19 +88,8 @@ struct RunArgs {
     /// Other 8.3 coefficients: "ThetaX=0.5 mrad, epsK0=300 ppm, DT=0.01 deg/h/degC, Da=1 deg/h/g, …".
     #[arg(long, default_value = "")]
     coefficients: String,
-    /// Output type: analog, digital, frequency, ratiometric, whole-angle, incremental-angle, or rate
-    /// (an ideal rate output, no output stage).
-    #[arg(long)]
-    output_type: Option<String>,
-    /// S0, the nominal scale factor, e.g. "0.1 (deg/s)/V", "0.01 (deg/s)/LSB", "1e-4 deg/LSB".
-    #[arg(long)]
-    scale_factor: Option<String>,
-    /// Vref of a ratiometric output, e.g. "5 V".
-    #[arg(long)]
-    reference_voltage: Option<String>,
-    /// Kr of a ratiometric output.
-    #[arg(long, default_value = "0")]
-    kr: String,
+    #[command(flatten)]
+    stage: OutputStageArgs,
     /// Sample rate: "100" or "100Hz"; for whole-angle outputs also the data rate (Δt = 1/rate).
     /// Required (optional only to clap, so that `simulate resonator` does not need it).
     #[arg(long)]
@@ -475,7 +465,7 @@ fn coefficients(
 ) -> Result<Coefficients, Usage> {
     let mut c = match device {
         Some(c) => c,
-        None => explicit_device(a, sample_rate)?,
+        None => a.stage.ideal_device(1.0 / sample_rate).map_err(Usage)?,
     };
     text::apply_coefficients(&mut c, &a.coefficients)
         .map_err(|e| Usage(format!("--coefficients: {e}")))?;
@@ -485,30 +475,6 @@ fn coefficients(
     }
     c.validate().map_err(|e| Usage(e.to_string()))?;
     Ok(c)
-}
-
-/// The ideal device of `--output-type` and `--scale-factor`.
-fn explicit_device(a: &RunArgs, sample_rate: f64) -> Result<Coefficients, Usage> {
-    let vref = match &a.reference_voltage {
-        Some(t) => Some(si("reference-voltage", t, Dimension::VOLTAGE, "V")?),
-        None => None,
-    };
-    let kr = si("kr", &a.kr, Dimension::DIMENSIONLESS, "1")?;
-    let output_type = a.output_type.as_deref().unwrap_or("rate");
-    let output = OutputType::from_name(output_type, vref, kr, 1.0 / sample_rate)
-        .map_err(|e| Usage(format!("--output-type: {e}")))?;
-    let s0 = match (&output, &a.scale_factor) {
-        (OutputType::Rate, None) => 1.0,
-        (_, Some(t)) => {
-            text::scale_factor(&output, t).map_err(|e| Usage(format!("--scale-factor: {e}")))?
-        }
-        (_, None) => {
-            return Err(Usage(format!(
-                "--scale-factor is required for a {output_type} output"
-            )));
-        }
-    };
-    Ok(Coefficients::ideal(output, s0))
 }
 
 /// Reads and binds a specification; one with errors is refused with its diagnostics (printed to
