@@ -235,3 +235,18 @@ fn the_pick_follows_q_and_the_split() {
     assert_eq!(pick(1e-4), Fidelity::Analytic);
     assert_eq!(pick(10.0), Fidelity::Full);
 }
+
+/// The rebalance gains for a stated −3 dB bandwidth give that bandwidth back (to the 1e-10 of the
+/// crossing search); without damping the loop frequency is bandwidth/√(2 + √5) exactly.
+#[test]
+fn rebalance_gains_meet_the_stated_bandwidth() {
+    let r = Resonator::from_frequency_split_q(21510.0, 20.0, 2e4, 0.8).unwrap();
+    let g = products::rebalance_gains_for_bandwidth(&r, 200.0).unwrap();
+    let (bw, _) = products::force_rebalance_bandwidth(&r, &g).unwrap();
+    assert!((bw - 200.0).abs() <= 1e-8 * 200.0, "{bw}");
+    let undamped = Resonator::from_frequency_split_q(21510.0, 0.0, f64::INFINITY, 1.0).unwrap();
+    let g = products::rebalance_gains_for_bandwidth(&undamped, 200.0).unwrap();
+    let loop_hz = g.integral.sqrt() / (2.0 * std::f64::consts::PI);
+    let x = (2.0 + 5.0_f64.sqrt()).sqrt();
+    assert!((loop_hz - 200.0 / x).abs() <= 1e-8 * loop_hz, "{loop_hz}");
+}

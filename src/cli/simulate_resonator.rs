@@ -7,12 +7,15 @@ use std::process::ExitCode;
 
 use clap::{Args, ValueEnum};
 
-use crate::quantity::{Dimension, Quantity};
+use crate::quantity::{Dimension, Quantity, format_sig};
 use crate::resonator::Resonator;
 use crate::resonator::fidelity::{Choice, Fidelity};
 use crate::resonator::mechanization::{LoopGains, Mechanization};
+use crate::resonator::products;
 use crate::resonator::scenes::{Interrupt, PrimaryOutput, Run, Scene, SceneKind};
+use crate::resonator::stated::{Stated, StatedError, StatedMode, StatedResonator};
 use crate::resonator::stimulus::{RateProfile, Vibration};
+use crate::spec::Spec;
 
 use super::{EXIT_FINDINGS, EXIT_USAGE};
 
@@ -56,33 +59,43 @@ pub enum FormatArg {
 /// Simulate the resonator of Annex B (two-dimensional oscillator with its control loops).
 #[derive(Debug, Args)]
 pub struct ResonatorArgs {
-    /// Mechanization.
-    #[arg(long, value_enum, default_value = "whole-angle")]
-    pub mode: ModeArg,
+    /// A specification: take the resonator from it (5.3.12 reference constants, X.5.1 quality factor
+    /// and mode, 5.3.8 run-down time, 5.3.11 bandwidth, 5.3.7.3 interruption); flags override.
+    #[arg(long)]
+    pub spec: Option<PathBuf>,
+    /// Mechanization [default: the specification's mode, else whole-angle].
+    #[arg(long, value_enum)]
+    pub mode: Option<ModeArg>,
     /// Scene.
     #[arg(long, value_enum)]
     pub scene: SceneArg,
     /// Fidelity (auto picks the cheapest whose estimated error meets --accuracy).
     #[arg(long, value_enum, default_value = "auto")]
     pub fidelity: FidelityArg,
-    /// Mean natural frequency ω/2π (5.3.12.1).
-    #[arg(long, default_value = "10 kHz")]
-    pub frequency: String,
-    /// Frequency split f1 − f2.
-    #[arg(long, default_value = "0 Hz")]
-    pub split: String,
+    /// Mean natural frequency ω/2π [default: the mean of the 5.3.12.1 drive and 5.3.12.2 sense
+    /// frequencies, else 10 kHz].
+    #[arg(long)]
+    pub frequency: Option<String>,
+    /// Frequency split f1 − f2 [default: sense − drive frequency (5.3.12), else 0 Hz].
+    #[arg(long)]
+    pub split: Option<String>,
     /// Azimuth θω of the ω2 axis from the x pickoff.
     #[arg(long, default_value = "0 deg")]
     pub split_azimuth: String,
-    /// Quality factor Q (τ = 2Q/ω); "inf" for no damping.
-    #[arg(long, default_value = "1e5")]
-    pub quality_factor: String,
-    /// Damping mismatch Δ(1/τ) = 1/τ1 − 1/τ2, written as a frequency (1 Hz = 1/s).
-    #[arg(long, default_value = "0 Hz")]
-    pub damping_mismatch: String,
-    /// Azimuth θτ of the τ1 damping axis.
-    #[arg(long, default_value = "0 deg")]
-    pub damping_azimuth: String,
+    /// Quality factor Q (τ = 2Q/ω); "inf" for no damping [default: X.5.1.quality_factor, else 1e5].
+    #[arg(long)]
+    pub quality_factor: Option<String>,
+    /// Damping mismatch Δ(1/τ) = 1/τ1 − 1/τ2, written as a frequency (1 Hz = 1/s) [default:
+    /// X.5.3.12.damping_mismatch × 1/τ, else 0 Hz].
+    #[arg(long)]
+    pub damping_mismatch: Option<String>,
+    /// Azimuth θτ of the τ1 damping axis [default: 45 deg with a stated damping mismatch, else 0 deg].
+    #[arg(long)]
+    pub damping_azimuth: Option<String>,
+    /// Angle between the drive and pickoff axes (5.3.12.4): when known, the output gains the
+    /// standing wave's angle from the drive axis, θ·separation/90°.
+    #[arg(long)]
+    pub pickoff_orientation: Option<String>,
     /// Angular gain k (B.1).
     #[arg(long, default_value = "1")]
     pub angular_gain: String,
@@ -98,7 +111,7 @@ pub struct ResonatorArgs {
     /// Time of the rate step (default: a tenth of the duration).
     #[arg(long)]
     pub step_time: Option<String>,
-    /// Simulated time (default depends on the scene).
+    /// Simulated time (default depends on the scene; a run-down lasts the 5.3.8 run-down time).
     #[arg(long)]
     pub duration: Option<String>,
     /// Pendulum angle θ0 at t = 0 (whole angle).
@@ -107,9 +120,9 @@ pub struct ResonatorArgs {
     /// Start of the power interrupt (default: a third of the duration).
     #[arg(long)]
     pub interrupt_start: Option<String>,
-    /// Length of the power interrupt.
-    #[arg(long, default_value = "10 ms")]
-    pub interrupt_length: String,
+    /// Length of the power interrupt [default: the 5.3.7.3 interruption time, else 10 ms].
+    #[arg(long)]
+    pub interrupt_length: Option<String>,
     /// Vibration frequency: "drive", "difference" (|f1 − f2|) or a frequency.
     #[arg(long, default_value = "drive")]
     pub vibration_frequency: String,
@@ -122,7 +135,8 @@ pub struct ResonatorArgs {
     /// Mass-unbalance gain γ (the same for x and y), dimensionless.
     #[arg(long, default_value = "1e-3")]
     pub mass_unbalance: String,
-    /// Bandwidth of every control loop (default: the loop rate / 50).
+    /// Bandwidth of every control loop [default: in force rebalance, the loop whose −3 dB rate
+    /// bandwidth is the specification's X.5.3.11 bandwidth; else the loop rate / 50].
     #[arg(long)]
     pub loop_bandwidth: Option<String>,
     /// Carrier cycles per loop update.
@@ -147,15 +161,52 @@ pub struct ResonatorArgs {
     pub format: FormatArg,
 }
 
+/// Why a run cannot start: bad arguments (exit 2) or a specification that does not give the
+/// resonator (exit 1, like a specification with errors).
+enum Setup {
+    Usage(String),
+    Findings(String),
+}
+
+impl From<String> for Setup {
+    fn from(s: String) -> Setup {
+        Setup::Usage(s)
+    }
+}
+
+/// What the scene needs beside itself: the wave-angle factor of a known pickoff orientation, and
+/// where each parameter came from (printed before the run).
+struct Setting {
+    scene: Scene,
+    /// separation/90°: the standing wave's angle from the drive axis per radian of θ (5.3.12.4).
+    wave_angle_per_theta: Option<f64>,
+    sources: Vec<String>,
+}
+
 /// Runs `simulate resonator`.
 pub fn run(args: ResonatorArgs) -> ExitCode {
-    let scene = match build_scene(&args) {
+    let spec = match &args.spec {
+        Some(p) => match super::simulate::load_spec(p) {
+            Ok(s) => Some(s),
+            Err(code) => return code,
+        },
+        None => None,
+    };
+    let setting = match build_scene(&args, spec.as_ref()) {
         Ok(s) => s,
-        Err(msg) => {
+        Err(Setup::Usage(msg)) => {
             eprintln!("error: {msg}");
             return ExitCode::from(EXIT_USAGE);
         }
+        Err(Setup::Findings(msg)) => {
+            eprintln!("error: {msg}");
+            return ExitCode::from(EXIT_FINDINGS);
+        }
     };
+    for s in &setting.sources {
+        eprintln!("{s}");
+    }
+    let scene = &setting.scene;
     let choice = scene.choose();
     let fidelity = match args.fidelity {
         FidelityArg::Auto => choice.picked,
@@ -163,12 +214,7 @@ pub fn run(args: ResonatorArgs) -> ExitCode {
         FidelityArg::Averaged => Fidelity::Averaged,
         FidelityArg::Full => Fidelity::Full,
     };
-    report_choice(
-        &scene,
-        &choice,
-        fidelity,
-        args.fidelity == FidelityArg::Auto,
-    );
+    report_choice(scene, &choice, fidelity, args.fidelity == FidelityArg::Auto);
     let run = match scene.run(fidelity) {
         Ok(r) => r,
         Err(e) => {
@@ -177,8 +223,8 @@ pub fn run(args: ResonatorArgs) -> ExitCode {
         }
     };
     let bytes = match args.format {
-        FormatArg::Csv => csv(&scene, &run).into_bytes(),
-        FormatArg::Raw => raw(&scene, &run),
+        FormatArg::Csv => csv(&setting, &run).into_bytes(),
+        FormatArg::Raw => raw(&setting, &run),
     };
     if let Err(e) = write_output(&args.output, &bytes) {
         eprintln!("error: cannot write {}: {e}", args.output.display());
@@ -206,31 +252,221 @@ fn number(name: &str, text: &str) -> Result<f64, String> {
     quantity(name, t, Dimension::DIMENSIONLESS)
 }
 
-fn build_scene(a: &ResonatorArgs) -> Result<Scene, String> {
-    let f = quantity("frequency", &a.frequency, Dimension::FREQUENCY)?;
-    let split = quantity("split", &a.split, Dimension::FREQUENCY)?;
-    let q = number("quality-factor", &a.quality_factor)?;
+/// The specification's file name and the located form of a [`StatedError`].
+fn located(spec_path: &Option<PathBuf>, e: &StatedError) -> Setup {
+    let file = spec_path
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    let at = match e.location() {
+        Some(l) => format!("{file}:{}:{}", l.line, l.column),
+        None => file,
+    };
+    let hint = match e {
+        StatedError::Missing { clause, .. } => match *clause {
+            "5.3.12.1" => " (or give --frequency)",
+            "X.5.1.quality_factor" => " (or give --quality-factor)",
+            "X.5.1.mode" => " (or give --mode)",
+            _ => "",
+        },
+        StatedError::Parameters { .. } => "",
+    };
+    Setup::Findings(format!("{at}: {e}{hint}"))
+}
+
+/// Where a value came from, for the report: "5.3.12.1, line 290".
+fn source(clause: &str, s: &Stated) -> String {
+    format!("{clause}, line {}", s.at.location.line)
+}
+
+/// A flag's value, else the specification's, else the default, noting where it came from.
+struct Pick<'a> {
+    sources: &'a mut Vec<String>,
+}
+
+impl Pick<'_> {
+    fn note(&mut self, what: &str, value: String, from: String) {
+        self.sources.push(format!("  {what} {value} ({from})"));
+    }
+}
+
+fn build_scene(a: &ResonatorArgs, spec: Option<&Spec>) -> Result<Setting, Setup> {
+    let stated = spec.map(StatedResonator::of);
+    let mut sources = Vec::new();
+    if let Some(p) = &a.spec {
+        sources.push(format!("resonator of {}:", p.display()));
+    }
+    let mut pick = Pick {
+        sources: &mut sources,
+    };
+    let missing = |needed_for: &'static str, clause: &'static str| -> Setup {
+        let spec = spec.expect("only called with a specification");
+        located(
+            &a.spec,
+            &crate::resonator::stated::missing(spec, needed_for, clause),
+        )
+    };
+    // X.5.1.mode: the mechanization (B.4–B.9).
+    let mode = match (a.mode, &stated) {
+        (Some(m), _) => m,
+        (None, None) => ModeArg::WholeAngle,
+        (None, Some(st)) => {
+            let (m, at) = st
+                .mode
+                .ok_or_else(|| missing("the mechanization (B.4–B.9)", "X.5.1.mode"))?;
+            let m = match m {
+                StatedMode::OpenLoop => ModeArg::OpenLoop,
+                StatedMode::ForceRebalance => ModeArg::ForceRebalance,
+                StatedMode::WholeAngle => ModeArg::WholeAngle,
+            };
+            pick.note(
+                "mechanization",
+                at.value_text(),
+                format!("X.5.1.mode, line {}", at.location.line),
+            );
+            m
+        }
+    };
+    // 5.3.12.1, 5.3.12.2: the mean frequency and the split of B.7.
+    let from_spec = stated.as_ref().and_then(|st| st.frequency_and_split());
+    let f = match (&a.frequency, from_spec) {
+        (Some(t), _) => quantity("frequency", t, Dimension::FREQUENCY)?,
+        (None, Some((f, _))) => {
+            let st = stated
+                .as_ref()
+                .expect("a stated frequency has a specification");
+            let mut from = source("5.3.12.1", &st.drive_frequency.expect("stated"));
+            if let Some(s) = &st.sense_frequency {
+                from.push_str(&format!(", mean with {}", source("5.3.12.2", s)));
+            }
+            pick.note("mean frequency", format!("{} Hz", format_sig(f, 10)), from);
+            f
+        }
+        (None, None) if stated.is_some() => {
+            return Err(missing("the mean natural frequency", "5.3.12.1"));
+        }
+        (None, None) => 10e3,
+    };
+    let split = match (&a.split, from_spec) {
+        (Some(t), _) => quantity("split", t, Dimension::FREQUENCY)?,
+        (None, Some((_, s))) => {
+            let st = stated.as_ref().expect("a stated split has a specification");
+            if st.sense_frequency.is_some() {
+                pick.note(
+                    "split f1 − f2",
+                    format!("{} Hz", format_sig(s, 6)),
+                    "5.3.12.2 sense − 5.3.12.1 drive frequency".to_owned(),
+                );
+            }
+            s
+        }
+        (None, None) => 0.0,
+    };
+    let q = match (
+        &a.quality_factor,
+        stated.as_ref().and_then(|s| s.quality_factor),
+    ) {
+        (Some(t), _) => number("quality-factor", t)?,
+        (None, Some(q)) => {
+            pick.note(
+                "quality factor",
+                q.at.value_text(),
+                source("X.5.1.quality_factor", &q),
+            );
+            q.value
+        }
+        (None, None) if stated.is_some() => {
+            return Err(missing("the damping time τ = 2Q/ω", "X.5.1.quality_factor"));
+        }
+        (None, None) => 1e5,
+    };
     let k = number("angular-gain", &a.angular_gain)?;
     let split_azimuth = quantity("split-azimuth", &a.split_azimuth, Dimension::ANGLE)?;
-    let mismatch = quantity(
-        "damping-mismatch",
-        &a.damping_mismatch,
-        Dimension::FREQUENCY,
-    )?;
-    let damping_azimuth = quantity("damping-azimuth", &a.damping_azimuth, Dimension::ANGLE)?;
+    let inverse_tau = 2.0 * std::f64::consts::PI * f / (2.0 * q);
+    let stated_mismatch = stated.as_ref().and_then(|s| s.damping_mismatch);
+    let mismatch = match (&a.damping_mismatch, stated_mismatch) {
+        (Some(t), _) => quantity("damping-mismatch", t, Dimension::FREQUENCY)?,
+        (None, Some(m)) => {
+            let d = m.value * inverse_tau;
+            pick.note(
+                "damping mismatch Δ(1/τ)",
+                format!("{} 1/s = {} × 1/τ", format_sig(d, 4), m.at.value_text()),
+                source("X.5.3.12.damping_mismatch", &m),
+            );
+            d
+        }
+        (None, None) => 0.0,
+    };
+    let damping_azimuth = match (&a.damping_azimuth, stated_mismatch) {
+        (Some(t), _) => quantity("damping-azimuth", t, Dimension::ANGLE)?,
+        // B.15: at 45° from the drive axis the whole mismatch is a bias (the worst case).
+        (None, Some(_)) => std::f64::consts::FRAC_PI_4,
+        (None, None) => 0.0,
+    };
     let resonator = Resonator::from_frequency_split_q(f, split, q, k)
         .and_then(|r| r.with_split_azimuth(split_azimuth))
         .and_then(|r| r.with_damping_mismatch(mismatch, damping_azimuth))
         .map_err(|e| e.to_string())?;
+    let separation = match (
+        &a.pickoff_orientation,
+        stated.as_ref().and_then(|s| s.pickoff_orientation),
+    ) {
+        (Some(t), _) => Some(quantity("pickoff-orientation", t, Dimension::ANGLE)?),
+        (None, Some(s)) => {
+            pick.note(
+                "drive-pickoff separation",
+                s.at.value_text(),
+                source("5.3.12.4", &s),
+            );
+            Some(s.value)
+        }
+        (None, None) => None,
+    };
+    if let Some(s) = separation
+        && !(s.is_finite() && s > 0.0)
+    {
+        return Err(Setup::Usage(format!(
+            "the drive-pickoff separation must be greater than zero, but it is {s} rad"
+        )));
+    }
     let amplitude = quantity("amplitude", &a.amplitude, Dimension::LENGTH)?;
     let cycles = a.cycles_per_update.max(1);
     let loop_rate_hz = f / f64::from(cycles);
-    let bandwidth = match &a.loop_bandwidth {
-        Some(b) => quantity("loop-bandwidth", b, Dimension::FREQUENCY)?,
-        None => loop_rate_hz / 50.0,
+    let stated_bandwidth = stated.as_ref().and_then(|s| s.bandwidth);
+    let gains = match (&a.loop_bandwidth, stated_bandwidth, mode) {
+        (Some(b), _, _) => LoopGains::uniform(quantity("loop-bandwidth", b, Dimension::FREQUENCY)?),
+        (None, Some(b), ModeArg::ForceRebalance) => {
+            let st = stated
+                .as_ref()
+                .expect("a stated bandwidth has a specification");
+            if st.bandwidth_definition == Some("minus-90-deg-phase") {
+                return Err(Setup::Findings(format!(
+                    "the bandwidth {} ({}) is a −90° phase bandwidth, which the PI rebalance loop \
+                     of B.8 (ζ = 1/√2, with its zero) never reaches; give --loop-bandwidth",
+                    b.at.value_text(),
+                    source("X.5.3.11.bandwidth", &b)
+                )));
+            }
+            let rate =
+                products::rebalance_gains_for_bandwidth(&resonator, b.value).map_err(|e| {
+                    Setup::Findings(format!("{}: {e}", source("X.5.3.11.bandwidth", &b)))
+                })?;
+            let loop_hz = rate.integral.sqrt() / (2.0 * std::f64::consts::PI);
+            pick.note(
+                "loop bandwidth",
+                format!(
+                    "{} Hz, for a −3 dB rate bandwidth of {}",
+                    format_sig(loop_hz, 6),
+                    b.at.value_text()
+                ),
+                source("X.5.3.11.bandwidth", &b),
+            );
+            LoopGains::uniform(loop_hz)
+        }
+        _ => LoopGains::uniform(loop_rate_hz / 50.0),
     };
-    let gains = LoopGains::uniform(bandwidth);
-    let mechanization = match a.mode {
+    let bandwidth = gains.quadrature.integral.sqrt() / (2.0 * std::f64::consts::PI);
+    let mechanization = match mode {
         ModeArg::OpenLoop => {
             // Force the x mode at its natural frequency with fx0 = 2ωx·cx0/τx so cx0 = amplitude (B.20).
             let wx = resonator.omega_x_squared().sqrt();
@@ -253,9 +489,14 @@ fn build_scene(a: &ResonatorArgs) -> Result<Scene, String> {
     let rate = quantity("rate", &a.rate, Dimension::ANGULAR_RATE)?;
     let rate_frequency = quantity("rate-frequency", &a.rate_frequency, Dimension::FREQUENCY)?;
     let settle = 10.0 / (2.0 * std::f64::consts::PI * bandwidth);
-    let duration = match &a.duration {
-        Some(d) => quantity("duration", d, Dimension::TIME)?,
-        None => match kind {
+    let stated_run_down = stated.as_ref().and_then(|s| s.run_down_time);
+    let duration = match (&a.duration, kind, stated_run_down) {
+        (Some(d), _, _) => quantity("duration", d, Dimension::TIME)?,
+        (None, SceneKind::RunDown, Some(t)) => {
+            pick.note("duration", t.at.value_text(), source("5.3.8", &t));
+            t.value
+        }
+        (None, _, _) => match kind {
             SceneKind::RunDown => 3.0 * resonator.tau().min(1200.0),
             SceneKind::SinusoidalRate => (10.0 / rate_frequency).max(2.0 * settle),
             SceneKind::LongPrecession => 1e6 / f,
@@ -281,17 +522,30 @@ fn build_scene(a: &ResonatorArgs) -> Result<Scene, String> {
             amplitude: rate,
             frequency_hz: rate_frequency,
         },
-        SceneKind::RunDown if a.mode != ModeArg::WholeAngle => RateProfile::Constant { rate: 0.0 },
+        SceneKind::RunDown if mode != ModeArg::WholeAngle => RateProfile::Constant { rate: 0.0 },
         _ => RateProfile::Constant { rate },
     };
     let interrupt = match kind {
-        SceneKind::PowerInterrupt => Some(Interrupt {
-            start: match &a.interrupt_start {
-                Some(s) => quantity("interrupt-start", s, Dimension::TIME)?,
-                None => duration / 3.0,
-            },
-            length: quantity("interrupt-length", &a.interrupt_length, Dimension::TIME)?,
-        }),
+        SceneKind::PowerInterrupt => {
+            let length = match (
+                &a.interrupt_length,
+                stated.as_ref().and_then(|s| s.interruption),
+            ) {
+                (Some(t), _) => quantity("interrupt-length", t, Dimension::TIME)?,
+                (None, Some(t)) => {
+                    pick.note("interruption", t.at.value_text(), source("5.3.7.3", &t));
+                    t.value
+                }
+                (None, None) => 10e-3,
+            };
+            Some(Interrupt {
+                start: match &a.interrupt_start {
+                    Some(s) => quantity("interrupt-start", s, Dimension::TIME)?,
+                    None => duration / 3.0,
+                },
+                length,
+            })
+        }
         _ => None,
     };
     let vibration = match kind {
@@ -340,7 +594,11 @@ fn build_scene(a: &ResonatorArgs) -> Result<Scene, String> {
         (None, PrimaryOutput::RateEstimate) => 1e-3 * rate.abs().max(1e-9),
     };
     scene.validate().map_err(|e| e.to_string())?;
-    Ok(scene)
+    Ok(Setting {
+        scene,
+        wave_angle_per_theta: separation.map(|s| s / std::f64::consts::FRAC_PI_2),
+        sources,
+    })
 }
 
 fn report_choice(scene: &Scene, choice: &Choice, fidelity: Fidelity, auto: bool) {
@@ -377,7 +635,8 @@ fn report_choice(scene: &Scene, choice: &Choice, fidelity: Fidelity, auto: bool)
     }
 }
 
-fn columns(scene: &Scene) -> Vec<&'static str> {
+fn columns(setting: &Setting) -> Vec<&'static str> {
+    let scene = &setting.scene;
     let mut c = vec![
         "time_s",
         "cx_m",
@@ -397,36 +656,44 @@ fn columns(scene: &Scene) -> Vec<&'static str> {
     {
         c.push("rate_estimate_rad_per_s");
     }
+    if setting.wave_angle_per_theta.is_some() {
+        c.push("wave_angle_rad");
+    }
     c
 }
 
-fn row(scene: &Scene, r: &crate::resonator::scenes::Record) -> Vec<f64> {
+fn row(setting: &Setting, r: &crate::resonator::scenes::Record) -> Vec<f64> {
     let z = r.envelope;
     let p = r.pendulum;
     let mut v = vec![
         r.time, z[0].re, -z[0].im, z[1].re, -z[1].im, p.a, p.q, p.theta, p.phase,
     ];
-    if columns(scene).len() > v.len() {
+    if columns(setting).contains(&"rate_estimate_rad_per_s") {
         v.push(r.rate_estimate.unwrap_or(f64::NAN));
+    }
+    // 5.3.12.4: the x and y of B.7 are the drive and pickoff axes, 90° apart in θ; a standing
+    // wave whose axes are `separation` apart on the structure turns by separation/90° per unit θ.
+    if let Some(per_theta) = setting.wave_angle_per_theta {
+        v.push(p.theta * per_theta);
     }
     v
 }
 
-fn csv(scene: &Scene, run: &Run) -> String {
-    let mut s = columns(scene).join(",");
+fn csv(setting: &Setting, run: &Run) -> String {
+    let mut s = columns(setting).join(",");
     s.push('\n');
     for r in &run.records {
-        let cells: Vec<String> = row(scene, r).iter().map(|v| format!("{v:e}")).collect();
+        let cells: Vec<String> = row(setting, r).iter().map(|v| format!("{v:e}")).collect();
         s.push_str(&cells.join(","));
         s.push('\n');
     }
     s
 }
 
-fn raw(scene: &Scene, run: &Run) -> Vec<u8> {
+fn raw(setting: &Setting, run: &Run) -> Vec<u8> {
     run.records
         .iter()
-        .flat_map(|r| row(scene, r))
+        .flat_map(|r| row(setting, r))
         .flat_map(|v| v.to_le_bytes())
         .collect()
 }

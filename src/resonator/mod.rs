@@ -6,7 +6,7 @@
 //!
 //! [`mechanization`] holds the open-loop, force-rebalance and whole-angle loops, [`scenes`] the
 //! scenes that pick a fidelity from each one's error estimate, and [`products`] the resonator
-//! quantities a specification's checks use.
+//! quantities a specification's checks use; [`stated`] takes the resonator a specification states.
 
 pub mod analytic;
 pub mod averaged;
@@ -18,6 +18,7 @@ pub mod parameters;
 pub mod plant;
 pub mod products;
 pub mod scenes;
+pub mod stated;
 pub mod stimulus;
 
 pub use parameters::{ParameterError, Resonator};

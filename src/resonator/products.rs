@@ -293,3 +293,37 @@ fn first_crossing(
     }
     Ok(0.5 * (lo + hi))
 }
+
+/// 5.3.11: the PI gains of the rebalance loop (the `PiGains::for_bandwidth` design, ζ = 1/√2) whose
+/// −3 dB gain bandwidth (`force_rebalance_bandwidth`) is `bandwidth_hz`. For 1/τy ≪ ωL the closed
+/// loop (Kp·s + Ki)/(s² + Kp·s + Ki) falls to 1/√2 where x⁴ − 4x² − 1 = 0, x = ν/ωL, i.e. at
+/// x = √(2 + √5) ≈ 2.058; the exact ωL (with 1/τy) is found by bisection about that guess.
+pub fn rebalance_gains_for_bandwidth(
+    r: &Resonator,
+    bandwidth_hz: f64,
+) -> Result<PiGains, ProductError> {
+    let target = positive("rebalance loop bandwidth", bandwidth_hz)?;
+    let x = (2.0 + 5.0_f64.sqrt()).sqrt();
+    let at = |loop_hz: f64| -> Result<f64, ProductError> {
+        Ok(force_rebalance_bandwidth(r, &PiGains::for_bandwidth(loop_hz))?.0)
+    };
+    let (mut lo, mut hi) = (target / x / 4.0, target / x * 4.0);
+    if at(lo)? > target || at(hi)? < target {
+        return Err(ProductError::NotFound {
+            criterion: "−3 dB",
+            limit_hz: target,
+        });
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if at(mid)? < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= 1e-12 * hi {
+            break;
+        }
+    }
+    Ok(PiGains::for_bandwidth(0.5 * (lo + hi)))
+}
