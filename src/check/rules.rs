@@ -225,6 +225,24 @@ pub const RULES: &[Rule] = &[
         "an open-loop bandwidth beyond what the stated split and damping give",
     ),
     rule(
+        "consistency/resonator-power-interrupt",
+        Error,
+        "5.3.7.3, 5.3.8, 12.13.3, 12.14, B.7",
+        "a power interruption long enough for the free vibration to decay below the run-down threshold, so the stored angle is lost (a warning when the threshold is assumed)",
+    ),
+    rule(
+        "consistency/resonator-angle-storage",
+        Error,
+        "5.3.7.3, 5.3.12.1, 5.3.12.2, 12.13.3, B.7",
+        "a whole-angle power-interrupt angle error below the drift the stated frequency split gives the free wave over the interruption",
+    ),
+    rule(
+        "consistency/resonator-damping-bias",
+        Error,
+        "5.3.3.1.1, 5.3.3.1, B.15, B.7",
+        "a bias limit below the drift from the stated damping mismatch (an error in uncompensated whole angle; a warning where it depends on the damping axis or on compensation)",
+    ),
+    rule(
         "consistency/scale-factor-budget",
         Error,
         "5.3.2, 5.3, 5.3.2.2.1, 5.3.2.2.2, 5.3.2.1.1",
