@@ -298,6 +298,79 @@ fn averaging_table() {
     }
 }
 
+/// Time-varying rates: the estimate of each fidelity beside its measured error for sinusoidal rates
+/// of several frequencies, splits and loop bandwidths (1 kHz, Q = 1e5, k = 0.8, 1 s).
+fn time_varying_table() {
+    println!(
+        "\n## Sinusoidal rates: estimated against measured error (1 kHz, Q = 1e5, k = 0.8, 1 s, amplitude 0.1 rad/s; accuracy 1e-4 rad/s or 1e-5 rad)"
+    );
+    println!(
+        "| mechanization | rate Hz | split Hz | loops Hz | fidelity | estimated error | error vs reference | picked |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    let cases = [
+        ("force rebalance", 1.0, 0.1, 5.0),
+        ("force rebalance", 10.0, 0.1, 5.0),
+        ("force rebalance", 50.0, 0.1, 5.0),
+        ("force rebalance", 10.0, 1.0, 5.0),
+        ("force rebalance", 10.0, 0.1, 10.0),
+        ("whole angle", 1.0, 0.1, 5.0),
+        ("whole angle", 10.0, 0.1, 5.0),
+        ("whole angle", 50.0, 1.0, 5.0),
+        ("whole angle", 50.0, 0.01, 5.0),
+    ];
+    for (mech, nu, split, loops) in cases {
+        let r = resonator(1e5, split);
+        let g = LoopGains::uniform(loops);
+        let m = if mech == "whole angle" {
+            Mechanization::WholeAngle {
+                amplitude: A0,
+                gains: g,
+            }
+        } else {
+            Mechanization::ForceRebalance {
+                amplitude: A0,
+                gains: g,
+            }
+        };
+        let s = scene(
+            SceneKind::SinusoidalRate,
+            m,
+            r,
+            RateProfile::Sinusoid {
+                offset: 0.0,
+                amplitude: 0.1,
+                frequency_hz: nu,
+            },
+            1.0,
+        );
+        // The accuracy asked: 1e-3 of the rate amplitude, or 10 µrad of angle.
+        let mut s = s;
+        s.accuracy = if mech == "whole angle" { 1e-5 } else { 1e-4 };
+        // A record at every loop update: records 0.1 s apart would fall on whole periods of the
+        // 10 and 50 Hz rates, where the errors that oscillate with the rate happen to vanish.
+        s.updates_per_record = 1;
+        let mut reference = s.clone();
+        reference.steps_per_cycle = 64;
+        let Some((refrun, _)) = timed(&reference, Fidelity::Full) else {
+            continue;
+        };
+        let choice = s.choose();
+        for f in Fidelity::ALL {
+            let est = choice.estimates.iter().find(|e| e.fidelity == f).unwrap();
+            if let Some((run, _)) = timed(&s, f) {
+                println!(
+                    "| {mech} | {nu} | {split} | {loops} | {} | {:.2e} | {:.2e} | {} |",
+                    f.name(),
+                    est.error(),
+                    s.error_against(&run, &refrun),
+                    if choice.picked == f { "yes" } else { "" }
+                );
+            }
+        }
+    }
+}
+
 fn bench_models(c: &mut Criterion) {
     let r = resonator(1e5, 0.1);
     let z0 = Pendulum {
@@ -326,6 +399,7 @@ fn main() {
     scene_table();
     convergence_table();
     averaging_table();
+    time_varying_table();
     benches();
     Criterion::default().configure_from_args().final_summary();
 }

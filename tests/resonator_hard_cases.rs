@@ -261,3 +261,74 @@ fn vibration_at_the_drive_and_difference_frequencies() {
         }
     }
 }
+
+/// A scene under Ω = 0.1 rad/s·sin(2π·ν·t) for 1 s at 1 kHz with a record at every loop update
+/// (records at whole periods of the rate would fall where the errors that oscillate with it vanish).
+fn sinusoid_scene(
+    mech: cvgspec::resonator::mechanization::Mechanization,
+    nu: f64,
+    split: f64,
+) -> cvgspec::resonator::scenes::Scene {
+    let rate = RateProfile::Sinusoid {
+        offset: 0.0,
+        amplitude: 0.1,
+        frequency_hz: nu,
+    };
+    let mut s = scene(
+        SceneKind::SinusoidalRate,
+        mech,
+        resonator(1000.0, split, 1e5),
+        rate,
+        1.0,
+    );
+    s.updates_per_record = 1;
+    s
+}
+
+/// Time-varying rates: each fidelity's error stays within its estimate, whose frozen-rate and
+/// midpoint-rule terms are bounded by the rate's excursions (the local errors carry the sign of Ω̇
+/// and Ω̈ and telescope) instead of growing with T. The reference is the full model at 64 steps per
+/// cycle: order 2, so its error is 16 times below the 16-step model's own estimate.
+#[test]
+fn sinusoidal_rates_within_the_estimate() {
+    for (mech, nu, split) in [
+        (force_rebalance(5.0), 1.0, 0.1),
+        (force_rebalance(5.0), 50.0, 0.1),
+        (whole_angle(5.0), 10.0, 0.1),
+        (whole_angle(5.0), 50.0, 0.01),
+    ] {
+        let s = sinusoid_scene(mech, nu, split);
+        let mut reference = s.clone();
+        reference.steps_per_cycle = 64;
+        let refrun = reference.run(Fidelity::Full).unwrap();
+        let choice = s.choose();
+        for f in Fidelity::ALL {
+            let Ok(run) = s.run(f) else { continue };
+            let measured = s.error_against(&run, &refrun);
+            let estimate = choice.estimates.iter().find(|e| e.fidelity == f).unwrap();
+            assert!(
+                measured <= estimate.error(),
+                "{} at {nu} Hz, split {split} Hz, {}: measured {measured:.3e} > estimated {:.3e}",
+                s.mechanization.name(),
+                f.name(),
+                estimate.error()
+            );
+        }
+    }
+}
+
+/// A 1 Hz rate in force rebalance asked to 1e-3 of its amplitude: with the frozen-rate error bounded
+/// through the loop the averaged model's estimate meets it (the T-proportional bound did not, and
+/// the pick fell to the full model), and its measured error does too.
+#[test]
+fn a_slow_sinusoid_is_left_to_the_averaged_model() {
+    let mut s = sinusoid_scene(force_rebalance(5.0), 1.0, 0.1);
+    s.accuracy = 1e-4;
+    let choice = s.choose();
+    assert_eq!(choice.picked, Fidelity::Averaged, "{choice}");
+    let mut reference = s.clone();
+    reference.steps_per_cycle = 64;
+    let refrun = reference.run(Fidelity::Full).unwrap();
+    let run = s.run(Fidelity::Averaged).unwrap();
+    assert!(s.error_against(&run, &refrun) <= s.accuracy);
+}

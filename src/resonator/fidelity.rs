@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use super::envelope::C;
 use super::mechanization::Mechanization;
 use super::scenes::{PrimaryOutput, Scene, SceneKind};
 use super::stimulus::RateProfile;
@@ -194,16 +195,9 @@ fn averaged_terms(s: &Scene, sc: &Scales) -> Vec<ErrorTerm> {
         value: secular,
     });
     if s.rate.max_rate_derivative() > 0.0 {
-        // Ω(t) is frozen at each loop interval's middle (exponential midpoint over Δt): the local
-        // error Δt³/12·‖[N, Ṅ]‖ + Δt³/24·‖N̈‖ with ‖[N, Ṅ]‖ ≈ |Δω|·k|Ω̇| (the split does not commute
-        // with the Coriolis rotation) and ‖N̈‖ ≈ k|Ω̈|, summed over T/Δt intervals, as an angle.
-        let dt = s.loop_interval();
-        let k = r.angular_gain;
-        let local = r.delta_omega.abs() * k * s.rate.max_rate_derivative() / 12.0
-            + k * s.rate.max_rate_second_derivative() / 24.0;
         terms.push(ErrorTerm {
             name: "Ω(t) frozen over each loop interval",
-            value: t * dt * dt * local * envelope_angle_to_output(s, sc),
+            value: frozen_rate_error(s, sc),
         });
     }
     if let (PrimaryOutput::Angle, Mechanization::WholeAngle { gains, .. }) =
@@ -228,6 +222,58 @@ fn averaged_terms(s: &Scene, sc: &Scales) -> Vec<ErrorTerm> {
         });
     }
     terms
+}
+
+/// The error of holding Ω(t) at each loop interval's middle (exponential midpoint over Δt) in the
+/// averaged model. Each interval's local error is Δt³/12·‖[N, Ṅ]‖ + Δt³/24·‖N̈‖ with
+/// ‖[N, Ṅ]‖ ≈ |Δω|·k|Ω̇| (the split does not commute with the Coriolis rotation) and ‖N̈‖ ≈ k|Ω̈|.
+/// These local errors carry the sign of Ω̇ and Ω̈, so over a run their sum telescopes: Σ Ω̇·Δt =
+/// Ω(t) − Ω(0) and Σ Ω̈·Δt = Ω̇(t) − Ω̇(0), bounded by the rate's excursions (`RateProfile`), not by
+/// T·max|Ω̇| — for a sinusoid at ν the old T-proportional bound was νT/2 times too large.
+/// - A free angle (whole angle) keeps the sum: δθ ≤ kΔt²·(ΔΩ̇/24 + |Δω|·ΔΩ/12), each excursion
+///   capped by T times its rate of change for runs shorter than a rate period.
+/// - A rate read through a loop sees the local errors as a disturbance rate e = local/Δt on θ̇: the
+///   loop passes it with its gain |H(iν)| at the rate frequency (`analytic::force_rebalance_transfer`,
+///   `products::open_loop_response`), and its proportional path Kp adds each interval's error before
+///   the loop has answered: δΩ̂ ≤ (|H(iν)|/Δt + Kp)·local/k.
+fn frozen_rate_error(s: &Scene, sc: &Scales) -> f64 {
+    let r = &s.resonator;
+    let k = r.angular_gain;
+    let dt = s.loop_interval();
+    let t = s.duration;
+    let rate = &s.rate;
+    match s.primary() {
+        PrimaryOutput::RateEstimate => {
+            let local = dt.powi(3)
+                * k
+                * (rate.max_rate_second_derivative() / 24.0
+                    + r.delta_omega.abs() * rate.max_rate_derivative() / 12.0);
+            let nu = rate.angular_frequency().unwrap_or(0.0);
+            let (gain, kp) = match s.mechanization {
+                Mechanization::ForceRebalance { gains, .. } => (
+                    super::analytic::force_rebalance_transfer(r, &gains.rate, C::new(0.0, nu))
+                        .norm(),
+                    gains.rate.proportional,
+                ),
+                Mechanization::OpenLoop {
+                    forcing_frequency, ..
+                } => (
+                    super::products::open_loop_response(r, forcing_frequency, nu).norm(),
+                    0.0,
+                ),
+                Mechanization::WholeAngle { .. } => (1.0, 0.0),
+            };
+            (gain / dt + kp) * local / k
+        }
+        PrimaryOutput::Angle | PrimaryOutput::Amplitude => {
+            let d_rate = rate.rate_excursion().min(t * rate.max_rate_derivative());
+            let d_derivative = rate
+                .rate_derivative_excursion()
+                .min(t * rate.max_rate_second_derivative());
+            let angle = k * dt * dt * (d_derivative / 24.0 + r.delta_omega.abs() * d_rate / 12.0);
+            angle * envelope_angle_to_output(s, sc)
+        }
+    }
 }
 
 fn analytic_terms(s: &Scene, sc: &Scales) -> Option<Vec<ErrorTerm>> {
@@ -350,12 +396,18 @@ fn full_terms(s: &Scene, sc: &Scales) -> Vec<ErrorTerm> {
     let n = s.duration / h;
     let k = r.angular_gain;
     // Exponential midpoint rule: local error h³/12·‖[A, Ȧ]‖ + h³/24·‖Ä‖ with ‖[A, Ȧ]‖ ≈ 4ωk|Ω̇|
-    // and ‖Ä‖ ≈ 2k|Ω̈|; summed over the run.
-    let magnus = s.duration
-        * h
-        * h
-        * (r.omega * k * s.rate.max_rate_derivative() / 3.0
-            + k * s.rate.max_rate_second_derivative() / 12.0);
+    // and ‖Ä‖ ≈ 2k|Ω̈|. Summed over the run they telescope as in `frozen_rate_error`: Σ Ω̇·h is at
+    // most the rate's excursion and Σ Ω̈·h that of its derivative (each capped by T times its rate).
+    let t = s.duration;
+    let d_rate = s
+        .rate
+        .rate_excursion()
+        .min(t * s.rate.max_rate_derivative());
+    let d_derivative = s
+        .rate
+        .rate_derivative_excursion()
+        .min(t * s.rate.max_rate_second_derivative());
+    let magnus = h * h * k * (r.omega * d_rate / 3.0 + d_derivative / 12.0);
     // Each step's propagator is exact to a few ulps; over n steps the phase error adds up linearly.
     let roundoff = 16.0 * n * f64::EPSILON;
     let mut terms = vec![

@@ -100,6 +100,29 @@ impl RateProfile {
         }
     }
 
+    /// max over t of |Ω(t) − Ω(0)| away from a step: how far the rate wanders from its start, which
+    /// bounds Σ Ω̇·Δt over any run (errors driven by Ω̇ telescope instead of adding up).
+    pub fn rate_excursion(&self) -> f64 {
+        match *self {
+            RateProfile::Sinusoid { amplitude, .. } => amplitude.abs(),
+            _ => 0.0,
+        }
+    }
+
+    /// max over t of |Ω̇(t) − Ω̇(0)|: bounds Σ Ω̈·Δt over any run (a sinusoid's Ω̇ = Aν·cos νt
+    /// swings by 2Aν).
+    pub fn rate_derivative_excursion(&self) -> f64 {
+        2.0 * self.max_rate_derivative()
+    }
+
+    /// ν (rad/s), the angular frequency of a sinusoidal rate; `None` for the others.
+    pub fn angular_frequency(&self) -> Option<f64> {
+        match *self {
+            RateProfile::Sinusoid { frequency_hz, .. } => Some(2.0 * PI * frequency_hz),
+            _ => None,
+        }
+    }
+
     /// The largest |Ω̈| the profile reaches.
     pub fn max_rate_second_derivative(&self) -> f64 {
         match *self {
