@@ -335,3 +335,31 @@ fn a_missing_quality_factor_is_a_located_error() {
     );
     assert_eq!(code, 0, "{err}");
 }
+
+/// Without the 5.3.12.1 drive frequency the error names the clause and points at the
+/// `reference_constants` node, the enclosing node that is present.
+#[test]
+fn a_missing_drive_frequency_points_at_the_reference_constants() {
+    let text = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(HRG))
+        .unwrap();
+    let cut = text.replace("    drive_frequency:\n      nominal: 4998 Hz\n", "");
+    assert_ne!(cut, text);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("no-drive.yaml");
+    std::fs::write(&path, &cut).unwrap();
+    let (code, _, err) = from_spec(&path, &["--scene", "run-down"]);
+    assert_eq!(code, 1, "{err}");
+    let line = cut
+        .lines()
+        .position(|l| l == "  reference_constants:")
+        .unwrap()
+        + 1;
+    assert!(err.contains(&format!("no-drive.yaml:{line}:")), "{err}");
+    assert!(
+        err.contains(
+            "requirements.reference_constants.drive_frequency.nominal (5.3.12.1 Drive frequency)"
+        ),
+        "{err}"
+    );
+    assert!(err.contains("--frequency"), "{err}");
+}

@@ -79,7 +79,7 @@ pub fn check(spec: &Spec) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     out.extend(run_down(&b));
     out.extend(power_interrupt(&b));
-    out.extend(angle_storage(&b, spec));
+    out.extend(angle_storage(&b));
     out.extend(damping_bias(&b));
     if b.stated.mode.map(|m| m.0) == Some(StatedMode::OpenLoop) {
         out.extend(open_loop_bandwidth(&b));
@@ -188,11 +188,11 @@ fn power_interrupt(b: &Basis) -> Option<Diagnostic> {
 /// 5.3.7.3 in whole angle against the frequency split: unpowered, the wave is a free orbit of the
 /// averaged equations (B.7), and the split between the drive (x) and sense (y) modes of 5.3.12
 /// turns a wave that is not on a mode axis into an ellipse and moves its angle. The angle error
-/// θ(T) − (θ0 − kΩT) (`products::power_interrupt_angle_error`) is taken at the worst wave angle θ0,
-/// at rest and at the largest 5.3.1 input rate; as an input angle it is that divided by k ≤ 1, so
-/// at least the modal error. Isotropic damping does not move the angle; a damping mismatch would
-/// add to it, so leaving it out keeps the figure a lower bound.
-fn angle_storage(b: &Basis, spec: &Spec) -> Option<Diagnostic> {
+/// θ(T) − θ0 (`products::power_interrupt_angle_error`) is taken at rest, where it does not depend
+/// on k, at the worst wave angle θ0; as an input angle it is that divided by k ≤ 1, so at least the
+/// modal error. Isotropic damping does not move the angle, and the damping mismatch is left out, so
+/// the figure is the least error some wave angle shows.
+fn angle_storage(b: &Basis) -> Option<Diagnostic> {
     if b.stated.mode.map(|m| m.0) != Some(StatedMode::WholeAngle) {
         return None;
     }
@@ -203,36 +203,21 @@ fn angle_storage(b: &Basis, spec: &Spec) -> Option<Diagnostic> {
         delta_inverse_tau: 0.0,
         ..b.r
     };
-    let max_rate = spec
-        .values_of("5.3.1", "positive limit")
-        .chain(spec.values_of("5.3.1", "negative limit"))
-        .filter_map(|f| f.value.as_quantity().map(|q| q.si().abs()))
-        .fold(0.0, f64::max);
     // The error is π-periodic in θ0 (the orbit at θ0 + π is the same line); 360 points resolve
     // its peak, a smooth function of 2θ0 and 4θ0, to a relative (2π/360)²/2 ≈ 1.5e-4.
-    let mut worst: (f64, f64, f64) = (0.0, 0.0, 0.0);
-    for rate in [0.0, max_rate] {
-        for i in 0..360 {
-            let theta0 = std::f64::consts::PI * f64::from(i) / 360.0;
-            let e = products::power_interrupt_angle_error(&r, theta0, rate, t.value).ok()?;
-            if e.abs() > worst.0 {
-                worst = (e.abs(), theta0, rate);
-            }
+    let mut worst: (f64, f64) = (0.0, 0.0);
+    for i in 0..360 {
+        let theta0 = std::f64::consts::PI * f64::from(i) / 360.0;
+        let e = products::power_interrupt_angle_error(&r, theta0, 0.0, t.value).ok()?;
+        if e.abs() > worst.0 {
+            worst = (e.abs(), theta0);
         }
     }
     if worst.0 <= limit.value {
         return None;
     }
-    let rate_text = if worst.2 > 0.0 {
-        format!(
-            "at the 5.3.1 input rate limit of {} deg/s",
-            format_sig(worst.2.to_degrees(), 4)
-        )
-    } else {
-        "at rest".to_owned()
-    };
     let message = format!(
-        "angle error below {} (5.3.7.3, line {}) across a {} interruption cannot be met in whole-angle mode: unpowered, the wave runs free, and the {} Hz split between the drive and sense modes (5.3.12.1, 5.3.12.2) moves a wave at θ0 = {} deg from the drive axis by {} deg {rate_text} (the free orbit of B.7; as an input angle this is divided by the angular gain k ≤ 1, so at least this)",
+        "angle error below {} (5.3.7.3, line {}) across a {} interruption cannot be met in whole-angle mode: unpowered, the wave runs free, and the {} Hz split between the drive and sense modes (5.3.12.1, 5.3.12.2) moves a wave at θ0 = {} deg from the drive axis by {} deg at rest (the free orbit of B.7; as an input angle this is divided by the angular gain k ≤ 1, so at least this)",
         limit.at.value_text(),
         limit.at.location.line,
         t.at.value_text(),

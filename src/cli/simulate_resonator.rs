@@ -390,7 +390,11 @@ fn build_scene(a: &ResonatorArgs, spec: Option<&Spec>) -> Result<Setting, Setup>
             let d = m.value * inverse_tau;
             pick.note(
                 "damping mismatch Δ(1/τ)",
-                format!("{} 1/s = {} × 1/τ", format_sig(d, 4), m.at.value_text()),
+                format!(
+                    "{} 1/s = {} × 1/τ, its axis at θτ = 45 deg unless --damping-azimuth (B.15's worst case)",
+                    format_sig(d, 4),
+                    m.at.value_text()
+                ),
                 source("X.5.3.12.damping_mismatch", &m),
             );
             d
