@@ -233,8 +233,8 @@ pub const RULES: &[Rule] = &[
     rule(
         "consistency/bias-budget",
         Error,
-        "5.3.3.1.1, 5.3, 5.3.3.1.2.a, 5.3.3.1.2.b",
-        "the bias limit is smaller than DT·ΔT over the operating range plus Da·a (warning where ΔT is taken from the 5.3.2.2.1 reference)",
+        "5.3.3.1.1, 5.3, 5.3.3.1.2.a, 5.3.3.1.2.b, 5.3.3.1.2.d, 5.6.4.5",
+        "the bias limit is smaller than DT·ΔT over the operating range plus Da·a plus the ramp term at the steepest operating thermal shock (warning where ΔT is taken from the 5.3.2.2.1 reference)",
     ),
     rule(
         "consistency/reference-outside-range",
@@ -287,8 +287,26 @@ pub const RULES: &[Rule] = &[
     rule(
         "consistency/output-capacity",
         Error,
-        "5.3.1, 5.3.2",
-        "an input rate limit exceeds the analog output swing times the scale factor",
+        "5.3.1, 5.3.2, 5.5.6",
+        "an input rate limit exceeds what the output can express: analog swing × scale factor, digital word range × LSB (an angle word: per output interval), maximum pulse rate × angle per pulse",
+    ),
+    rule(
+        "consistency/quantization-below-lsb",
+        Error,
+        "5.3.3.2.e, 5.3.2, 8.3",
+        "a quantization coefficient Q smaller than the LSB angle / √12 of an angle output",
+    ),
+    rule(
+        "consistency/random-drift-coherence",
+        Error,
+        "5.3.3.2.a, 5.3.11",
+        "N disagrees with a stated rate noise density (√PSD = 60·N, two-sided) or rate σ in the bandwidth (60·N·√(2B); a warning, the bandwidth assumed noise-equivalent)",
+    ),
+    rule(
+        "consistency/restated-value",
+        Error,
+        "5.3.6.1, 12.5.3, 5.4.5, 12.3.3, 5.5.8, 12.2.1.3, 5.5.9, 12.2.3.3",
+        "a procedure restates a requirement's condition (turn-on input rate, leak test pressure and temperature, insulation and dielectric test voltage, frequency and time) with a value outside the requirement's",
     ),
     rule(
         "testability/drift-earth-rate",
@@ -325,6 +343,48 @@ pub const RULES: &[Rule] = &[
         Error,
         "6.4.2, 5.8.2, 12.19",
         "the combined hours cannot demonstrate the MTBF at the stated confidence even with no failure (warning at an assumed 90 %)",
+    ),
+    rule(
+        "testability/input-rate-limits-not-tested",
+        Error,
+        "12.10.3, 5.3.1, 12.9.3.1",
+        "the tabulated rates of the input rate limits test do not include an input rate limit",
+    ),
+    rule(
+        "testability/scale-factor-temperature-span",
+        Error,
+        "12.9.3.2.1, 5.3.2.2.1, 12.9.4.3.1",
+        "the scale factor test temperatures do not reach both ends of the 5.3.2.2.1 temperature range",
+    ),
+    rule(
+        "testability/scale-factor-tilt-acceleration",
+        Error,
+        "12.9.3.2.2, 5.3.2.2.2, 12.9.4.3.2",
+        "the tilts do not reach the 5.3.2.2.2 acceleration along and across the input axis (a warning beyond 1 g: a centrifuge is needed)",
+    ),
+    rule(
+        "testability/scale-factor-table",
+        Error,
+        "12.9.3.1, 5.3.2, 5.3.2.1.1, 5.3.2.1.2, X.11.table_rate_accuracy",
+        "table rate accuracy (and δ²/2 of the alignment) does not resolve the scale factor tolerance, linearity or asymmetry limit (r > 2 error, r > 1.25 warning; linearity and asymmetry always warnings, independent settings assumed)",
+    ),
+    rule(
+        "testability/transfer-function-frequencies",
+        Error,
+        "12.15.3, 5.3.11, X.12.15.frequencies",
+        "the transfer function test frequencies stop at or below the bandwidth",
+    ),
+    rule(
+        "testability/turn-on-table-rate",
+        Error,
+        "12.5.3, 5.3.1",
+        "the turn-on test table rate lies beyond the input rate limits",
+    ),
+    rule(
+        "testability/turn-on-tolerance",
+        Error,
+        "12.5.4, 5.3.6.1",
+        "the turn-on indicated rate tolerance differs from the 5.3.6.1 output accuracy",
     ),
 ];
 

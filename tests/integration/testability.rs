@@ -63,3 +63,109 @@ fn earth_rate_reliability_and_sample_rate() {
     let (_, _, severity, _) = parts(only(&found, "testability/drift-sample-rate"));
     assert_eq!(severity, "warning");
 }
+
+/// The findings of one code, in document order.
+fn all<'a>(found: &'a [serde_json::Value], code: &str) -> Vec<&'a serde_json::Value> {
+    found.iter().filter(|d| d["code"] == code).collect()
+}
+
+#[test]
+fn scale_factor_and_input_rate_limit_tests_that_cannot_verify_their_limits() {
+    let found = findings("scale-factor-tests.yaml");
+    // 12.10.3: neither ±490 deg/s is tabulated (largest 300 positive, 100 negative)
+    let untested = all(&found, "testability/input-rate-limits-not-tested");
+    assert_eq!(untested.len(), 2, "{found:#?}");
+    let (message, clauses, severity, line) = parts(untested[0]);
+    assert_eq!((severity.as_str(), line), ("error", 5));
+    assert_eq!(clauses, ["12.10.3", "5.3.1", "12.9.3.1"]);
+    assert!(
+        message.contains("positive input rate limit 490 deg/s"),
+        "{message}"
+    );
+    assert!(message.contains("300 deg/s"), "{message}");
+    assert!(
+        parts(untested[1])
+            .0
+            .contains("negative input rate limit -490 deg/s")
+    );
+
+    // -10 ± 1 .. 60 ± 1 degC against -40 .. 85 degC: 29 degC short below, 24 degC above
+    let (message, clauses, severity, line) =
+        parts(only(&found, "testability/scale-factor-temperature-span"));
+    assert_eq!((severity.as_str(), line), ("error", 37));
+    assert!(clauses.contains(&"5.3.2.2.1".to_owned()), "{clauses:?}");
+    for text in ["29.0 degC above -40 degC", "24.0 degC below 85 degC"] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+
+    // tilts 0°, 30°: g·sin 30° = 4.903 m/s² across the input axis < 9.8 m/s²
+    let (message, _, severity, line) =
+        parts(only(&found, "testability/scale-factor-tilt-acceleration"));
+    assert_eq!((severity.as_str(), line), ("error", 22));
+    assert!(
+        message.contains("4.90 m/s^2 across the input axis"),
+        "{message}"
+    );
+
+    // rate accuracy 100 ppm: linearity r = 150/(150 − 100) = 3, asymmetry r = 300/(300 − 200) = 3,
+    // both warnings (independent settings assumed); scale factor 100 ppm + (20 mrad)²/2 = 300 ppm,
+    // r = 500/200 = 2.5, an error
+    let table = all(&found, "testability/scale-factor-table");
+    assert_eq!(table.len(), 3, "{found:#?}");
+    let by_line: Vec<(u64, String, String)> = table
+        .iter()
+        .map(|d| {
+            let (m, _, s, l) = parts(d);
+            (l, s, m)
+        })
+        .collect();
+    assert_eq!(by_line[0].0, 9);
+    assert_eq!(by_line[0].1, "error");
+    assert!(
+        by_line[0].2.contains("= 300 ppm of systematic error"),
+        "{}",
+        by_line[0].2
+    );
+    assert!(by_line[0].2.contains("r = 2.50"), "{}", by_line[0].2);
+    for (line, severity, message) in &by_line[1..] {
+        assert_eq!(severity, "warning", "line {line}");
+        assert!(message.contains("r = 3.00"), "{message}");
+        assert!(message.contains("this assumes"), "{message}");
+    }
+
+    // 12.15.3 up to 50 Hz against a 100 Hz bandwidth
+    let (message, _, severity, line) =
+        parts(only(&found, "testability/transfer-function-frequencies"));
+    assert_eq!((severity.as_str(), line), ("error", 55));
+    assert!(message.contains("50 Hz ≤ 100 Hz"), "{message}");
+
+    // 10 rad/s = 573 deg/s beyond 490 deg/s; 0.1 rad/s against 1 deg/s = 0.01745 rad/s
+    let (message, _, severity, line) = parts(only(&found, "testability/turn-on-table-rate"));
+    assert_eq!((severity.as_str(), line), ("error", 29));
+    assert!(message.contains("573 deg/s"), "{message}");
+    let (message, clauses, severity, line) = parts(only(&found, "testability/turn-on-tolerance"));
+    assert_eq!((severity.as_str(), line), ("error", 31));
+    assert_eq!(clauses, ["12.5.4", "5.3.6.1"]);
+    assert!(message.contains("= 0.0175 rad/s"), "{message}");
+    assert_eq!(found.len(), 10, "{found:#?}");
+}
+
+#[test]
+fn scale_factor_tests_that_reach_their_limits_pass() {
+    assert_eq!(
+        findings("scale-factor-tests-pass.yaml"),
+        Vec::<serde_json::Value>::new()
+    );
+}
+
+#[test]
+fn acceleration_beyond_one_g_needs_a_centrifuge() {
+    let found = findings("tilt-centrifuge.yaml");
+    let (message, _, severity, line) =
+        parts(only(&found, "testability/scale-factor-tilt-acceleration"));
+    // the tilt procedure alone is assumed: a warning that names the centrifuge
+    assert_eq!((severity.as_str(), line), ("warning", 7));
+    for text in ["at most 1 g = 9.81 m/s^2", "centrifuge", "this assumes"] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+}

@@ -4,7 +4,7 @@
 
 use super::read::{cite, locate, ppm, quantity, range, show, show_absolute, values};
 use crate::diagnostic::Diagnostic;
-use crate::quantity::Range;
+use crate::quantity::{Quantity, Range};
 use crate::spec::{BlankValue, Filled, Spec};
 
 /// One contributor to a budget.
@@ -207,9 +207,29 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
     out
 }
 
+/// The steepest temperature ramp of the operating environment: a 5.6.4.5 thermal shock level that
+/// applies to the operating set (5.6.3.1), its limits crossed in its transition time. With the range,
+/// the transition and the rate in K/s.
+fn operating_ramp(spec: &Spec) -> Option<(&Filled, &Range, &Filled, &Quantity, f64)> {
+    environment_ranges(spec, "5.6.4.5", "temperature limits", |set| {
+        set == "operating"
+    })
+    .into_iter()
+    .filter_map(|(f, r)| {
+        let tf = spec.value_at(&super::read::sibling(&f.path, "transition"))?;
+        let t = tf.value.as_quantity()?;
+        let seconds = t.si_difference();
+        (seconds > 0.0).then(|| (f, r, tf, t, (r.high.si() - r.low.si()) / seconds))
+    })
+    .max_by(|a, b| a.4.total_cmp(&b.4))
+}
+
 /// 5.3.3.1.1 bias limit against DT·ΔT (5.3.3.1.2.b over the operating range of 5.6.4.4, about the
 /// 5.3.2.2.1 reference temperature where one is stated, else about the range's middle, the reference
-/// that gives the smallest ΔT) and Da·a (5.3.3.1.2.a).
+/// that gives the smallest ΔT), Da·a (5.3.3.1.2.a) and the temperature ramp term DṪ·Ṫ (5.3.3.1.2.d
+/// at the steepest operating ramp, a 5.6.4.5 thermal shock level of the operating set). The gradient
+/// term of 5.3.3.1.2.c has no counterpart: no clause states a temperature gradient of the
+/// environment, so it enters no budget.
 pub fn bias(spec: &Spec) -> Vec<Diagnostic> {
     let Some((lim_f, lim)) = quantity(spec, "5.3.3.1.1", "bias") else {
         return Vec::new();
@@ -271,6 +291,30 @@ pub fn bias(spec: &Spec) -> Vec<Diagnostic> {
             value: q.si_difference(),
             from: vec![(f, "5.3.3.1.2.a drift rate change")],
             clause: "5.3.3.1.2.a",
+            assumption: None,
+        });
+    }
+    if !excepted(spec, "5.3.3.1.2.d")
+        && let Some((rf, ramp)) = quantity(spec, "5.3.3.1.2.d", "temperature ramp sensitivity")
+        && let Some((sf, shock, tf, transition, rate)) = operating_ramp(spec)
+    {
+        let value = ramp.si_difference() * rate;
+        let t_unit = &shock.low.unit;
+        terms.push(Term {
+            text: format!(
+                "DṪ·Ṫ = {ramp} {} × ({shock} {} in {transition} {}: {}/s) = {}",
+                cite(rf),
+                cite(sf),
+                cite(tf),
+                show(rate, t_unit),
+                show(value, unit),
+            ),
+            value,
+            from: vec![
+                (rf, "5.3.3.1.2.d temperature ramp sensitivity"),
+                (sf, "5.6.4.5 operating thermal shock"),
+            ],
+            clause: "5.3.3.1.2.d",
             assumption: None,
         });
     }

@@ -3,15 +3,17 @@
 
 mod budget;
 mod nesting;
+mod noise;
 mod output;
 pub(in crate::check) mod read;
+mod restated;
 
 use crate::diagnostic::Diagnostic;
 use crate::spec::Spec;
 
 /// Every consistency finding of a specification.
 pub fn check(spec: &Spec) -> Vec<Diagnostic> {
-    let rules: [fn(&Spec) -> Vec<Diagnostic>; 10] = [
+    let rules: [fn(&Spec) -> Vec<Diagnostic>; 15] = [
         budget::scale_factor,
         budget::bias,
         nesting::reference_temperature,
@@ -22,6 +24,11 @@ pub fn check(spec: &Spec) -> Vec<Diagnostic> {
         nesting::test_temperatures,
         output::data_rate,
         output::analog_swing,
+        output::digital_word,
+        output::pulse_rate,
+        noise::quantization,
+        noise::random_drift,
+        restated::check,
     ];
     rules.iter().flat_map(|rule| rule(spec)).collect()
 }

@@ -99,3 +99,47 @@ pub(in crate::check) fn sibling(path: &str, key: &str) -> String {
 pub(in crate::check) fn show_absolute(v_si: f64, unit: &Unit) -> String {
     format!("{} {}", format_sig(unit.from_si(v_si), 3), unit)
 }
+
+/// The first 5.3.2 nominal scale factor whose unit has `dimension` (the unit says which 8.3 form the
+/// writer uses: (deg/s)/V analog, (deg/h)/LSB a digital rate word, deg/LSB an angle count), with its
+/// filled blank.
+pub(in crate::check) fn scale_factor(
+    spec: &Spec,
+    dimension: Option<crate::quantity::Dimension>,
+) -> Option<(&Filled, &Quantity)> {
+    let dimension = dimension?;
+    values(spec, "5.3.2", "scale factor").find_map(|f| match &f.value {
+        BlankValue::Tolerance(t) if t.nominal.dimension() == dimension => Some((f, &t.nominal)),
+        _ => None,
+    })
+}
+
+/// Every applicable 5.3.1 input rate limit, positive and negative, in document order.
+pub(in crate::check) fn input_rate_limits(spec: &Spec) -> Vec<(&Filled, &Quantity)> {
+    let mut limits: Vec<(&Filled, &Quantity)> = ["positive limit", "negative limit"]
+        .into_iter()
+        .flat_map(|blank| values(spec, "5.3.1", blank))
+        .filter_map(|f| f.value.as_quantity().map(|q| (f, q)))
+        .collect();
+    limits.sort_by_key(|(f, _)| (f.location.line, f.location.column));
+    limits
+}
+
+/// Half a unit in the last digit the writer wrote ("0.05236" → 0.000005, "1.5e3" → 50), in the
+/// writer's unit: the rounding a figure carries, so two statements of one quantity that differ by
+/// less than their summed rounding are the same figure.
+pub(in crate::check) fn half_unit(n: &crate::quantity::Number) -> f64 {
+    let t = n.text.trim_start_matches(['+', '-']);
+    let (mantissa, exponent) = match t.find(['e', 'E']) {
+        Some(i) => (&t[..i], t[i + 1..].parse::<i32>().unwrap_or(0)),
+        None => (t, 0),
+    };
+    let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len());
+    let decimals = i32::try_from(decimals).unwrap_or(i32::MAX / 2);
+    0.5 * 10f64.powi(exponent.saturating_sub(decimals))
+}
+
+/// The rounding of a written quantity in SI (see [`half_unit`]).
+pub(in crate::check) fn rounding_si(q: &Quantity) -> f64 {
+    half_unit(&q.number) * q.unit.si_factor()
+}

@@ -6,6 +6,9 @@
 mod alignment;
 mod drift;
 mod reliability;
+mod scale_factor;
+mod transfer;
+mod turn_on;
 
 use crate::diagnostic::Diagnostic;
 use crate::quantity::format_sig;
@@ -18,12 +21,19 @@ pub const WARNING_FACTOR: f64 = 1.25;
 
 /// Every testability finding of a specification.
 pub fn check(spec: &Spec) -> Vec<Diagnostic> {
-    let rules: [fn(&Spec) -> Vec<Diagnostic>; 5] = [
+    let rules: [fn(&Spec) -> Vec<Diagnostic>; 12] = [
         drift::earth_rate,
         drift::record_length,
         drift::sample_rate,
         alignment::fixture,
         reliability::demonstration,
+        scale_factor::rate_limits,
+        scale_factor::temperature_span,
+        scale_factor::tilt_acceleration,
+        scale_factor::table,
+        transfer::frequencies,
+        turn_on::table_rate,
+        turn_on::tolerance,
     ];
     rules.iter().flat_map(|rule| rule(spec)).collect()
 }
