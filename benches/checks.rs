@@ -1,5 +1,5 @@
-//! `cvgspec check` speed on each example: the whole default check (load, trace, every rule) and the
-//! analytic `consistency/…` and `testability/…` rules alone on the loaded specification. The issue
+//! `cvgspec check` speed on each example: the whole default check (load, trace, every rule), and the
+//! analytic `consistency/…` rules and `testability/…` rules each alone on the loaded specification. The issue
 //! asks that a default check stays in the milliseconds.
 //!
 //! Run: `cargo bench --bench checks -- --warm-up-time 1 --measurement-time 3`
@@ -42,11 +42,11 @@ fn bench(c: &mut Criterion) {
         c.bench_function(&format!("check/{name}"), |b| {
             b.iter(|| check::check(&name, black_box(&bytes), Options::default()))
         });
-        c.bench_function(&format!("rules/{name}"), |b| {
-            b.iter(|| {
-                let s = black_box(&spec);
-                (consistency::check(s), testability::check(s))
-            })
+        c.bench_function(&format!("consistency/{name}"), |b| {
+            b.iter(|| consistency::check(black_box(&spec)))
+        });
+        c.bench_function(&format!("testability/{name}"), |b| {
+            b.iter(|| testability::check(black_box(&spec)))
         });
     }
 }

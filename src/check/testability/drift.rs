@@ -103,9 +103,29 @@ fn resolution(
 ) -> f64 {
     let nu = edf(own.noise, samples, n);
     let b = (1.0 + others.iter().map(|o| o.avar(tau)).sum::<f64>() / own.avar(tau)).sqrt();
-    let pass = b * (chi_square_quantile(0.95, nu) / nu).sqrt();
-    let fail = (nu / chi_square_quantile(0.05, nu)).sqrt();
+    let pass = b * (chi_square(0.95, Z_95, nu) / nu).sqrt();
+    let fail = (nu / chi_square(0.05, -Z_95, nu)).sqrt();
     pass.max(fail)
+}
+
+/// The standard normal quantile at 0.95.
+const Z_95: f64 = 1.644_853_626_951_472_2;
+
+/// Above this many degrees of freedom the χ² quantile comes from the Wilson–Hilferty cube-root
+/// approximation (Wilson and Hilferty, Proc. Natl. Acad. Sci. 17, 1931): the exact bisection of
+/// `chi_square_quantile` sums an incomplete-gamma series of O(√ν) terms per step, which for the
+/// millions of degrees of freedom of a long record at short τ costs milliseconds per call. The unit
+/// test below bounds the approximation's relative error there.
+const WILSON_HILFERTY_NU: f64 = 1000.0;
+
+/// χ²_p(ν), with z the standard normal quantile at p.
+fn chi_square(p: f64, z: f64, nu: f64) -> f64 {
+    if nu > WILSON_HILFERTY_NU {
+        let h = 2.0 / (9.0 * nu);
+        nu * (1.0 - h + z * h.sqrt()).powi(3)
+    } else {
+        chi_square_quantile(p, nu)
+    }
 }
 
 /// 12.11.3.1 record length and sample interval against 5.3.3.2.a–c: for each stated coefficient, the
@@ -204,4 +224,25 @@ pub fn sample_rate(spec: &Spec) -> Vec<Diagnostic> {
     )
     .clauses(["12.11.3.1", "5.3.11", "X.5.3.11.bandwidth"]);
     vec![locate(d, sf, &[(bf, "bandwidth")])]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against the exact bisection from the switch-over up. The bound is what the verdicts can
+    /// tolerate: r goes as the square root of the quantile and is printed to three significant
+    /// digits, so a relative error of 1e-5 in χ² moves r by 5e-6, far inside its last printed digit
+    /// (the error measured here is about 5e-7 at ν = 1000 and falls as ν^(-3/2)).
+    #[test]
+    fn wilson_hilferty_matches_the_exact_quantile_above_the_switch() {
+        for nu in [1000.5, 3000.0, 1e4, 1e5] {
+            for (p, z) in [(0.95, Z_95), (0.05, -Z_95)] {
+                let exact = chi_square_quantile(p, nu);
+                let approx = chi_square(p, z, nu);
+                let rel = (approx / exact - 1.0).abs();
+                assert!(rel < 1e-5, "ν = {nu}, p = {p}: {rel:e}");
+            }
+        }
+    }
 }
