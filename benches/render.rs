@@ -1,5 +1,6 @@
 //! `cvgspec render` speed: all seven documents of one fully filled specification (every clause of
-//! `cvgspec new`, every blank filled), and the render step alone after load and trace.
+//! `cvgspec new`, every blank filled), the render step alone after load and trace, and a folder of
+//! 100 specifications (load, trace and render each, as a script over a folder would).
 //!
 //! Run: `cargo bench --bench render -- --warm-up-time 1 --measurement-time 3`
 
@@ -62,6 +63,19 @@ fn bench(c: &mut Criterion) {
     c.bench_function("render 7 files (render only)", |b| {
         b.iter(|| render::render(black_box(&spec), &trace, &options).expect("renders"))
     });
+    if cpu_time().is_some() {
+        c.bench_function("render 7 files (render only), CPU time", |b| {
+            b.iter_custom(|iters| {
+                on_cpu(|| {
+                    for _ in 0..iters {
+                        black_box(
+                            render::render(black_box(&spec), &trace, &options).expect("renders"),
+                        );
+                    }
+                })
+            })
+        });
+    }
     c.bench_function("load + trace + render 7 files", |b| {
         b.iter(|| {
             let loaded =
@@ -73,5 +87,129 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// A folder of 100 specifications in memory: the three examples, each copied 33 or 34 times with
+/// its specification number made unique (`CVG-TAC-0490` → `CVG-TAC-0490-017`), so every copy is
+/// a distinct document of the example's size and shape.
+fn folder() -> Vec<String> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut examples: Vec<std::path::PathBuf> = std::fs::read_dir(&dir)
+        .expect("examples/ exists")
+        .map(|e| e.expect("readable entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    examples.sort();
+    let texts: Vec<String> = examples
+        .iter()
+        .map(|p| std::fs::read_to_string(p).expect("example reads"))
+        .collect();
+    (0..100)
+        .map(|i| {
+            let text = &texts[i % texts.len()];
+            let (head, tail) = text
+                .split_once("specification_number:")
+                .expect("every example states its specification number");
+            let (number, rest) = tail.split_once('\n').expect("a line");
+            format!(
+                "{head}specification_number:{}-{i:03}\n{rest}",
+                number.trim_end()
+            )
+        })
+        .collect()
+}
+
+fn bench_folder(c: &mut Criterion) {
+    let specs = folder();
+    let options = Options {
+        formats: vec![Format::Markdown, Format::Html, Format::Csv],
+        draft: false,
+        templates: None,
+    };
+    let mut group = c.benchmark_group("folder");
+    group.sample_size(10);
+    group.bench_function("load + trace + render 7 files, 100 specifications", |b| {
+        b.iter(|| {
+            let mut bytes = 0;
+            for text in &specs {
+                let loaded = cvgspec::spec::load(
+                    "spec.yaml",
+                    black_box(text.as_bytes()),
+                    Default::default(),
+                );
+                let spec = loaded.spec.expect("an example loads");
+                let (trace, _) = cvgspec::trace::trace(&spec);
+                let rendered = render::render(&spec, &trace, &options).expect("renders");
+                bytes += rendered.files.iter().map(|f| f.bytes.len()).sum::<usize>();
+            }
+            bytes
+        })
+    });
+    if cpu_time().is_some() {
+        group.bench_function(
+            "load + trace + render 7 files, 100 specifications, CPU time",
+            |b| {
+                b.iter_custom(|iters| {
+                    on_cpu(|| {
+                        for _ in 0..iters {
+                            for text in &specs {
+                                let loaded = cvgspec::spec::load(
+                                    "spec.yaml",
+                                    black_box(text.as_bytes()),
+                                    Default::default(),
+                                );
+                                let spec = loaded.spec.expect("an example loads");
+                                let (trace, _) = cvgspec::trace::trace(&spec);
+                                black_box(
+                                    render::render(&spec, &trace, &options).expect("renders"),
+                                );
+                            }
+                        }
+                    })
+                })
+            },
+        );
+        let loaded: Vec<_> = specs
+            .iter()
+            .map(|text| {
+                let spec = cvgspec::spec::load("spec.yaml", text.as_bytes(), Default::default())
+                    .spec
+                    .expect("an example loads");
+                let (trace, _) = cvgspec::trace::trace(&spec);
+                (spec, trace)
+            })
+            .collect();
+        group.bench_function("render 7 files only, 100 specifications, CPU time", |b| {
+            b.iter_custom(|iters| {
+                on_cpu(|| {
+                    for _ in 0..iters {
+                        for (spec, trace) in &loaded {
+                            black_box(render::render(spec, trace, &options).expect("renders"));
+                        }
+                    }
+                })
+            })
+        });
+    }
+    group.finish();
+}
+
+/// The time this thread has spent on a CPU (Linux `/proc/thread-self/schedstat`, first field, in
+/// nanoseconds). On a shared machine the wall-clock figures above include the time other jobs held
+/// the cores; this one does not, so it shows what the work itself costs.
+fn cpu_time() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// The CPU time `work` took on this thread.
+fn on_cpu(work: impl FnOnce()) -> std::time::Duration {
+    let start = cpu_time().unwrap_or(0);
+    work();
+    std::time::Duration::from_nanos(cpu_time().unwrap_or(start).saturating_sub(start))
+}
+
+criterion_group!(benches, bench, bench_folder);
 criterion_main!(benches);

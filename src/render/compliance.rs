@@ -1,6 +1,9 @@
 //! The context of the compliance matrix: the Annex C rows of this document as the trace derived
 //! them, with the value each requirement states.
 
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::OnceLock;
+
 use serde::Serialize;
 
 use super::sections::{self, DocumentInfo};
@@ -42,12 +45,22 @@ pub struct Row {
 
 /// Builds the matrix.
 pub fn context(spec: &Spec, trace: &[TraceEntry], doc: &DocumentInfo) -> Context {
+    let mut by_row: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+    for f in &spec.values {
+        if let Some(owner) = row_owner(&f.clause.id) {
+            by_row.entry(owner).or_default().push(format!(
+                "{}: {}",
+                f.blank.name,
+                sections::value_text(&f.value)
+            ));
+        }
+    }
     let rows = trace
         .iter()
         .map(|e| Row {
             requirement: e.requirement.clone(),
             title: e.title.clone(),
-            stated: stated(spec, e),
+            stated: stated(spec, e, &by_row),
             tests: e.tests.clone(),
             procedures: e.procedures.clone(),
             classes: e.classes.clone(),
@@ -64,7 +77,7 @@ pub fn context(spec: &Spec, trace: &[TraceEntry], doc: &DocumentInfo) -> Context
 
 /// The values of a requirement's own blanks and of its subclauses that have no matrix row of their
 /// own; a writer-added requirement states its text.
-fn stated(spec: &Spec, e: &TraceEntry) -> Vec<String> {
+fn stated(spec: &Spec, e: &TraceEntry, by_row: &BTreeMap<&str, Vec<String>>) -> Vec<String> {
     if e.status == Status::WriterAdded {
         return spec
             .additions
@@ -77,20 +90,27 @@ fn stated(spec: &Spec, e: &TraceEntry) -> Vec<String> {
     if e.status == Status::NotApplicable {
         return Vec::new();
     }
-    spec.values
-        .iter()
-        .filter(|f| row_owner(&f.clause.id) == Some(e.requirement.as_str()))
-        .map(|f| format!("{}: {}", f.blank.name, sections::value_text(&f.value)))
-        .collect()
+    by_row
+        .get(e.requirement.as_str())
+        .cloned()
+        .unwrap_or_default()
 }
 
 /// The matrix row a clause's values belong to: its own, or that of the nearest enclosing clause
-/// that has one.
+/// that has one (an Annex C row or a trace link).
 fn row_owner(id: &str) -> Option<&str> {
-    let cat = catalog();
+    static ROWS: OnceLock<BTreeSet<&'static str>> = OnceLock::new();
+    let rows = ROWS.get_or_init(|| {
+        let cat = catalog();
+        cat.compliance
+            .iter()
+            .map(|r| r.requirement.as_str())
+            .chain(cat.trace_links.iter().map(|l| l.requirement.as_str()))
+            .collect()
+    });
     let mut cur = Some(id);
     while let Some(c) = cur {
-        if cat.compliance_for(c).is_some() || cat.trace_links.iter().any(|l| l.requirement == c) {
+        if rows.contains(c) {
             return Some(c);
         }
         cur = crate::standard::parent_id(c);

@@ -114,8 +114,10 @@ pub fn render(
     let env = templates::environment(options.templates.as_deref())?;
     let mut counter = sections::Placeholders::default();
     let doc = sections::document_info(spec);
-    let spec_ctx = specification::context(spec, trace, &doc, &mut counter);
-    let proc_ctx = test_procedure::context(spec, trace, &doc, &mut counter);
+    let stated = sections::Stated::new(spec);
+    let tests = specification::included_tests(spec, trace);
+    let spec_ctx = specification::context(&stated, tests.clone(), &doc, &mut counter);
+    let proc_ctx = test_procedure::context(&stated, trace, tests, &doc, &mut counter);
     let matrix = compliance::context(spec, trace, &doc);
     let mut files = Vec::new();
     let documents: [(&str, String); 3] = [

@@ -6,7 +6,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use serde::Serialize;
 
-use crate::spec::{BlankValue, Spec};
+use crate::spec::{BlankValue, EmptyBlank, Filled, Spec};
 use crate::standard::{Clause, ClauseRole, catalog, parent_id};
 
 /// The document's identification (the project blanks `document.*` and clause 9's blanks).
@@ -151,15 +151,67 @@ fn item_suffix(pattern: &str, concrete: &str) -> String {
     }
 }
 
+/// The document's values grouped by clause, built once per render: every section and every
+/// "does the document state this clause" question looks its clause up here instead of scanning
+/// the document's values.
+pub struct Stated<'a> {
+    spec: &'a Spec,
+    filled: BTreeMap<&'a str, Vec<&'a Filled>>,
+    empty: BTreeMap<&'a str, Vec<&'a EmptyBlank>>,
+}
+
+impl<'a> Stated<'a> {
+    /// Groups the filled and the required empty blanks of `spec` by clause.
+    pub fn new(spec: &'a Spec) -> Self {
+        let mut filled: BTreeMap<&str, Vec<&Filled>> = BTreeMap::new();
+        for f in &spec.values {
+            filled.entry(f.clause.id.as_str()).or_default().push(f);
+        }
+        let mut empty: BTreeMap<&str, Vec<&EmptyBlank>> = BTreeMap::new();
+        for e in spec.empty.iter().filter(|e| !e.is_optional()) {
+            empty.entry(e.clause.id.as_str()).or_default().push(e);
+        }
+        Stated {
+            spec,
+            filled,
+            empty,
+        }
+    }
+
+    /// The document.
+    pub fn spec(&self) -> &'a Spec {
+        self.spec
+    }
+
+    /// Whether the document states something for the clause: its node, a filled or an empty blank.
+    pub fn states(&self, c: &Clause) -> bool {
+        let id = c.id.as_str();
+        self.spec.clauses.contains_key(id)
+            || self.filled.contains_key(id)
+            || self.empty.contains_key(id)
+    }
+
+    /// The filled blanks of a clause, in document order.
+    pub fn filled(&self, id: &str) -> &[&'a Filled] {
+        self.filled.get(id).map_or(&[], Vec::as_slice)
+    }
+
+    /// The required blanks of a clause that are still empty, in document order.
+    pub fn empty(&self, id: &str) -> &[&'a EmptyBlank] {
+        self.empty.get(id).map_or(&[], Vec::as_slice)
+    }
+}
+
 /// The sections of one part of the standard, in catalog order: the clauses `shown` selects and
 /// every clause enclosing one of them. A clause inside a not-applicable clause is left out; the
 /// not-applicable clause itself is shown with the writer's reason.
 pub fn sections(
-    spec: &Spec,
+    stated: &Stated<'_>,
     shown: impl Fn(&Clause) -> bool,
     computed: impl Fn(&Clause) -> Vec<Item>,
     draft: &mut Placeholders,
 ) -> Vec<Section> {
+    let spec = stated.spec;
     let cat = catalog();
     let mut ids: BTreeSet<&str> = BTreeSet::new();
     for c in cat.clauses.iter().filter(|c| shown(c)) {
@@ -168,14 +220,6 @@ pub fn sections(
             ids.insert(id);
             cur = parent_id(id);
         }
-    }
-    let mut filled: BTreeMap<&str, Vec<&crate::spec::Filled>> = BTreeMap::new();
-    for f in &spec.values {
-        filled.entry(f.clause.id.as_str()).or_default().push(f);
-    }
-    let mut empty: BTreeMap<&str, Vec<&crate::spec::EmptyBlank>> = BTreeMap::new();
-    for e in spec.empty.iter().filter(|e| !e.is_optional()) {
-        empty.entry(e.clause.id.as_str()).or_default().push(e);
     }
     let mut out = Vec::new();
     for c in cat.clauses.iter().filter(|c| ids.contains(c.id.as_str())) {
@@ -186,7 +230,7 @@ pub fn sections(
         }
         let mut values = Vec::new();
         if applicable {
-            for f in filled.get(c.id.as_str()).into_iter().flatten() {
+            for f in stated.filled(&c.id) {
                 values.push(Item {
                     name: format!("{}{}", f.blank.name, item_suffix(&f.blank.path, &f.path)),
                     value: value_text(&f.value),
@@ -194,7 +238,7 @@ pub fn sections(
                     computed: false,
                 });
             }
-            for e in empty.get(c.id.as_str()).into_iter().flatten() {
+            for e in stated.empty(&c.id) {
                 draft.0 += 1;
                 values.push(Item {
                     name: format!("{}{}", e.blank.name, item_suffix(&e.blank.path, &e.path)),
@@ -218,16 +262,6 @@ pub fn sections(
         });
     }
     out
-}
-
-/// Whether the document states something for the clause: its node, a filled or an empty blank.
-pub fn stated(spec: &Spec, c: &Clause) -> bool {
-    spec.clauses.contains_key(&c.id)
-        || spec.values.iter().any(|f| f.clause.id == c.id)
-        || spec
-            .empty
-            .iter()
-            .any(|e| !e.is_optional() && e.clause.id == c.id)
 }
 
 #[cfg(test)]

@@ -2,7 +2,9 @@
 
 use serde::Serialize;
 
-use super::sections::{self, DocumentInfo, Placeholders, Section};
+use std::collections::BTreeMap;
+
+use super::sections::{self, DocumentInfo, Placeholders, Section, Stated};
 use crate::spec::Spec;
 use crate::standard::{ClauseRole, Part, catalog};
 use crate::trace::TraceEntry;
@@ -42,7 +44,7 @@ pub struct TestClassRow {
 }
 
 /// An included test method (6.6) or a writer-added test.
-#[derive(Debug, Serialize)]
+#[derive(Clone, Debug, Serialize)]
 pub struct TestRow {
     /// Its clause (or the writer's id).
     pub id: String,
@@ -101,26 +103,26 @@ const COEFFICIENT_CLAUSES: [&str; 3] = ["5.3.2", "5.3.3", "5.3.4"];
 
 /// Builds the context of the specification.
 pub fn context(
-    spec: &Spec,
-    trace: &[TraceEntry],
+    stated: &Stated<'_>,
+    tests: Vec<TestRow>,
     doc: &DocumentInfo,
     draft: &mut Placeholders,
 ) -> Context {
+    let spec = stated.spec();
     let cat = catalog();
     let text = |p: &str| spec.text_at(p).unwrap_or_default().to_owned();
     let sections = sections::sections(
-        spec,
-        |c| c.part == Part::I && (!c.id.contains('.') || sections::stated(spec, c)),
+        stated,
+        |c| c.part == Part::I && (!c.id.contains('.') || stated.states(c)),
         |_| Vec::new(),
         draft,
     );
     let project = sections::sections(
-        spec,
-        |c| c.part == Part::Project && sections::stated(spec, c),
+        stated,
+        |c| c.part == Part::Project && stated.states(c),
         |_| Vec::new(),
         draft,
     );
-    let tests = included_tests(spec, trace);
     let mode = text("gyro.mode");
     let output = text("gyro.output");
     let form = spec
@@ -199,8 +201,13 @@ pub fn included_tests(spec: &Spec, trace: &[TraceEntry]) -> Vec<TestRow> {
         })
         .collect();
     // The map is ordered by id text; the catalog's order is the document's ("6.6.9" before "6.6.10").
-    let order = |id: &str| catalog().clauses.iter().position(|c| c.id == id);
-    rows.sort_by_key(|r| order(&r.id));
+    let order: BTreeMap<&str, usize> = catalog()
+        .clauses
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.id.as_str(), i))
+        .collect();
+    rows.sort_by_key(|r| order.get(r.id.as_str()).copied());
     rows.extend(spec.additions.tests.iter().map(|t| TestRow {
         id: t.id.clone(),
         title: t.title.clone(),

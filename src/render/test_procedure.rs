@@ -6,8 +6,8 @@ use std::sync::OnceLock;
 
 use serde::Serialize;
 
-use super::sections::{self, DocumentInfo, Item, Placeholders, Section};
-use super::specification::{TestRow, included_tests};
+use super::sections::{self, DocumentInfo, Item, Placeholders, Section, Stated};
+use super::specification::TestRow;
 use crate::spec::{Spec, is_computed};
 use crate::standard::{Clause, Part, catalog, parent_id};
 use crate::trace::{Status, TraceEntry};
@@ -87,25 +87,29 @@ fn clause_list(ids: &[String]) -> String {
 
 /// Builds the context of the test procedure.
 pub fn context(
-    spec: &Spec,
+    stated: &Stated<'_>,
     trace: &[TraceEntry],
+    tests: Vec<TestRow>,
     doc: &DocumentInfo,
     draft: &mut Placeholders,
 ) -> Context {
+    let spec = stated.spec();
     let included = |c: &Clause| owners(&c.id).iter().any(|t| spec.includes(&t.id));
     let sections = sections::sections(
-        spec,
+        stated,
         |c| {
             c.part == Part::II
                 && (matches!(c.id.as_str(), "9" | "10" | "11")
-                    || sections::stated(spec, c)
+                    || stated.states(c)
                     || (c.id.starts_with("12.") && included(c)))
         },
         |c| {
+            let mut computed = c.blanks.iter().filter(|b| is_computed(c, b)).peekable();
+            if computed.peek().is_none() {
+                return Vec::new();
+            }
             let refs = references(spec, trace, &c.id);
-            c.blanks
-                .iter()
-                .filter(|b| is_computed(c, b))
+            computed
                 .map(|b| Item {
                     name: b.name.clone(),
                     value: if refs.is_empty() {
@@ -120,7 +124,6 @@ pub fn context(
         },
         draft,
     );
-    let tests = included_tests(spec, trace);
     let added_tests = spec
         .additions
         .tests
