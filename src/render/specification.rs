@@ -28,7 +28,8 @@ pub struct Context {
     pub tests: Vec<TestRow>,
     /// Requirements the writer added beyond clause 5.
     pub added_requirements: Vec<AddedRow>,
-    /// 8.3: the form of the model equation for the document's output type, if one matches.
+    /// 8.3: the form of the model equation for the document's mode and output
+    /// ([`Spec::equation_form`], as check and eval use), if one matches.
     pub model: Option<ModelRow>,
 }
 
@@ -72,7 +73,8 @@ pub struct AddedRow {
 /// 8.3: the model equation form that applies.
 #[derive(Debug, Serialize)]
 pub struct ModelRow {
-    /// The output type of the form.
+    /// The form's name: the output type it is written for ("whole-angle" also serves whole-angle
+    /// mode and incremental-angle outputs).
     pub output: String,
     /// The symbol of the gyro output.
     pub symbol: String,
@@ -125,28 +127,15 @@ pub fn context(
     );
     let mode = text("gyro.mode");
     let output = text("gyro.output");
-    let form = spec
-        .text_at("notes.model_equation.form")
-        .map(str::to_owned)
-        .unwrap_or_else(|| {
-            if mode == "whole-angle" {
-                mode.clone()
-            } else {
-                output.clone()
-            }
-        });
-    let model = cat
-        .model_forms
-        .iter()
-        .find(|m| m.output == form)
-        .map(|m| ModelRow {
-            output: m.output.clone(),
-            symbol: m.symbol.clone(),
-            output_unit: m.output_unit.clone(),
-            s0_unit: m.s0_unit.clone(),
-            extra_terms: m.extra_terms.clone(),
-            coefficients: coefficients(spec),
-        });
+    // The form check and eval use (8.3; `Spec::equation_form`), so the three agree.
+    let model = spec.equation_form().map(|m| ModelRow {
+        output: m.output.clone(),
+        symbol: m.symbol.clone(),
+        output_unit: m.output_unit.clone(),
+        s0_unit: m.s0_unit.clone(),
+        extra_terms: m.extra_terms.clone(),
+        coefficients: coefficients(spec),
+    });
     Context {
         doc: doc.clone(),
         mode,

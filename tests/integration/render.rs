@@ -497,3 +497,60 @@ fn a_template_naming_a_missing_value_is_an_error() {
     let md = std::fs::read_to_string(out.join("compliance-matrix.md")).unwrap();
     assert_eq!(md, "# House text of 9\n");
 }
+
+/// 8.3: the specification prints the model equation form `Spec::equation_form` gives (the one check
+/// and eval use): an incremental-angle output takes the whole-angle form even in force-rebalance
+/// mode, a digital output the digital form.
+#[test]
+fn model_equation_form_is_the_one_check_and_eval_use() {
+    let dir = tempfile::tempdir().unwrap();
+    let example = common::root().join("examples/tactical-mems-digital.yaml");
+    let digital = std::fs::read_to_string(&example).unwrap();
+    assert!(
+        digital.contains("\n  output: digital\n"),
+        "the example is digital"
+    );
+    let incremental = digital.replacen(
+        "\n  output: digital\n",
+        "\n  output: incremental-angle\n",
+        1,
+    );
+    for (name, text, form) in [
+        ("digital", &digital, "digital"),
+        ("incremental", &incremental, "whole-angle"),
+    ] {
+        let path = dir.path().join(format!("{name}.yaml"));
+        std::fs::write(&path, text).unwrap();
+        let loaded = cvgspec::spec::load(name, text.as_bytes(), Default::default());
+        let spec = loaded.spec.unwrap();
+        assert_eq!(spec.equation_form().map(|f| f.output.as_str()), Some(form));
+        let out = dir.path().join(name);
+        let run = render_into(&path.to_string_lossy(), &out, &["--format", "md"]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let md = unescape(&std::fs::read_to_string(out.join("specification.md")).unwrap());
+        let section = &clause_sections(&md)["8.3"];
+        assert!(
+            section.contains(&format!("takes the {form} form")),
+            "{name}: {section}"
+        );
+    }
+}
+
+/// The HTML of one example, so a change to the page (its wrapper, contents, CSS or the Markdown
+/// conversion) shows in review beside the structure tests above.
+#[test]
+fn example_html_snapshots() {
+    let dir = tempfile::tempdir().unwrap();
+    let example = common::root().join("examples/tactical-mems-digital.yaml");
+    let out = dir.path().join("html");
+    let run = render_into(&example.to_string_lossy(), &out, &["--format", "html"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for f in [
+        "specification.html",
+        "test-procedure.html",
+        "compliance-matrix.html",
+    ] {
+        let text = std::fs::read_to_string(out.join(f)).unwrap();
+        insta::assert_snapshot!(format!("render__tactical-mems-digital__{f}"), text);
+    }
+}
