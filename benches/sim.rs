@@ -104,6 +104,8 @@ fn throughput(c: &mut Criterion) {
             0.0,
         ),
         ("N+B+K+Q+bias", f.clone(), DEG / HOUR),
+        // the run itself (model output and sample records) with no random drift
+        ("bias only", NoiseCoefficients::default(), DEG / HOUR),
     ];
     let mut g = c.benchmark_group("simulate_1e6_samples");
     g.throughput(Throughput::Elements(SAMPLES as u64));
@@ -114,20 +116,30 @@ fn throughput(c: &mut Criterion) {
             b.iter(|| black_box(run(&sim, 0)))
         });
     }
-    // The flicker filter's length trades the plateau's τ range (m ≤ L/64) for speed.
-    for (name, noise, bias) in [
+    // Kasdin's flicker instead of the default Markov sum; the filter's length trades the plateau's
+    // τ range (m ≤ L/64) for speed.
+    let b_only = NoiseCoefficients {
+        b: f.b,
+        ..Default::default()
+    };
+    for (name, noise, bias, length) in [
+        ("B Kasdin, L=2^20", b_only.clone(), 0.0, 1usize << 20),
+        ("B Kasdin, L=2^16", b_only, 0.0, 1 << 16),
         (
-            "B, L=2^16",
-            NoiseCoefficients {
-                b: f.b,
-                ..Default::default()
-            },
-            0.0,
+            "N+B+K+Q+bias Kasdin, L=2^20",
+            f.clone(),
+            DEG / HOUR,
+            1 << 20,
         ),
-        ("N+B+K+Q+bias, L=2^16", f.clone(), DEG / HOUR),
+        (
+            "N+B+K+Q+bias Kasdin, L=2^16",
+            f.clone(),
+            DEG / HOUR,
+            1 << 16,
+        ),
     ] {
         let sim = simulation(noise, bias, SAMPLES, 100.0)
-            .with_flicker_filter_length(1 << 16)
+            .with_flicker_filter_length(length)
             .expect("filter length");
         g.bench_function(BenchmarkId::from_parameter(name), |b| {
             b.iter(|| black_box(run(&sim, 0)))

@@ -10,7 +10,7 @@ use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance};
 use cvgspec::analysis::confidence::{NoiseType, edf, variance_interval};
 use cvgspec::model::{Coefficients, Markov, NoiseCoefficients, OutputType};
 use cvgspec::sim::flicker::{self, Flicker};
-use cvgspec::sim::{Conditions, Orientation, Quantization, Scene, Simulation};
+use cvgspec::sim::{Conditions, FlickerMethod, Orientation, Quantization, Scene, Simulation};
 
 const TRIALS: u64 = 200;
 const SEED: u64 = 20261213;
@@ -125,7 +125,7 @@ fn white_angle_noise_gives_three_q_squared_over_tau_squared() {
 }
 
 #[test]
-fn flicker_gives_the_plateau_of_0_664_b() {
+fn kasdin_flicker_gives_the_plateau_of_0_664_b() {
     let b = 1e-5;
     let samples = 8192;
     let sim = simulation(
@@ -134,7 +134,10 @@ fn flicker_gives_the_plateau_of_0_664_b() {
             ..Default::default()
         },
         samples,
-    );
+    )
+    .with_flicker(FlickerMethod::Kasdin)
+    .unwrap();
+    assert_eq!(sim.flicker_method(), Some(FlickerMethod::Kasdin));
     let length = flicker::filter_length(samples);
     let (lo, hi) = flicker::plateau_range(length);
     let ns: Vec<usize> = [8, 16, 32, 64, 128]
@@ -264,7 +267,62 @@ fn records_do_not_depend_on_chunk_size_or_threads() {
     };
     assert!(run_in(1) == run_in(2), "thread count changed the records");
     // Bit-exact pins of the portability claim (ChaCha8 is integer arithmetic, the ziggurat table
-    // based): a platform or dependency change that alters the generated record fails here.
-    assert_eq!(whole[0].to_bits(), 4581447280116805212);
-    assert_eq!(whole[4999].to_bits(), 4575585573097994914);
+    // based): a platform or dependency change that alters the generated record fails here. (The
+    // values changed once, when the Markov-sum flicker became the default and N, Q became one
+    // moving average.)
+    assert_eq!(whole[0].to_bits(), 13781687358648251534);
+    assert_eq!(whole[4999].to_bits(), 4577031449541344964);
+    // Kasdin's generator, also chunk independent (its blocks are the filter's, not the caller's)
+    let kasdin = sim.with_flicker(FlickerMethod::Kasdin).unwrap();
+    let whole = kasdin.rates(7, 3).unwrap();
+    for chunk in [1, 7, 4096] {
+        let mut got = Vec::new();
+        kasdin
+            .run(7, 3, chunk, |c| {
+                got.extend(c.iter().map(|s| s.rate));
+                Ok::<(), ()>(())
+            })
+            .unwrap();
+        assert!(got == whole, "Kasdin: chunk {chunk} changed the record");
+    }
+}
+
+#[test]
+fn white_rate_and_angle_noise_together_have_the_covariance_of_their_sum() {
+    // N and Q are drawn as one moving average; its law must be that of the sum of independent white
+    // rate noise (variance N²/Δt) and differenced white angle noise (Q²): lag-0 covariance
+    // γ0 = N²/Δt + 2Q²/Δt², lag-1 γ1 = −Q²/Δt², lag-2 zero. Estimated from four sample triples per
+    // trial, two samples apart so they are independent, over 4000 trials (n = 16000 per lag): a product
+    // of two normals of variance γ0 has standard deviation ≤ √2·γ0, so each mean has standard error
+    // ≤ √2·γ0/√n, and 5 of them bound it (p ≈ 6e-7). Here γ1 is 6 bounds from zero.
+    let (n_coef, q) = (1e-3, 1e-4);
+    let dt = 1.0 / RATE_HZ;
+    let sim = simulation(
+        NoiseCoefficients {
+            n: n_coef,
+            q,
+            ..Default::default()
+        },
+        16,
+    );
+    let g0 = n_coef * n_coef / dt + 2.0 * q * q / (dt * dt);
+    let g1 = -q * q / (dt * dt);
+    let trials = 4000;
+    let (mut c0, mut c1, mut c2) = (0.0, 0.0, 0.0);
+    for trial in 0..trials {
+        let r = sim.rates(SEED, trial).unwrap();
+        for s in [0, 4, 8, 12] {
+            c0 += r[s] * r[s];
+            c1 += r[s] * r[s + 1];
+            c2 += r[s] * r[s + 2];
+        }
+    }
+    let n = 4.0 * trials as f64;
+    let bound = 5.0 * 2f64.sqrt() * g0 / n.sqrt();
+    for (name, got, want) in [("γ0", c0 / n, g0), ("γ1", c1 / n, g1), ("γ2", c2 / n, 0.0)] {
+        assert!(
+            (got - want).abs() < bound,
+            "{name}: {got} vs {want} (bound {bound})"
+        );
+    }
 }

@@ -15,7 +15,8 @@ use crate::model::text::{self, TextError};
 use crate::model::{Coefficients, OutputType, Term};
 use crate::quantity::{Dimension, Quantity, Unit};
 use crate::sim::{
-    Conditions, Orientation, Quantization, RunError, Sample, Scene, Simulation, TemperatureLeg,
+    Conditions, FlickerMethod, Orientation, Quantization, RunError, Sample, Scene, Simulation,
+    TemperatureLeg,
 };
 use crate::spec::{self, Spec};
 
@@ -70,6 +71,15 @@ enum QuantizeMode {
     WhiteAngle,
     /// Also round the digital or whole-angle output word (residue carried for angle outputs).
     Word,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum FlickerFlag {
+    /// A multirate sum of Markov processes: plateau within 0.1 % of 0.664·B from τ = 16 samples to
+    /// the longest analysable τ, under one deviate per sample.
+    Markov,
+    /// Kasdin's fractional differencing: a true 1/f spectrum (for PSD work and τ below 16 samples).
+    Kasdin,
 }
 
 #[derive(Debug, Args)]
@@ -171,6 +181,9 @@ struct RunArgs {
     /// Quantization: Q as white angle noise only, or also round the output word.
     #[arg(long, value_enum, default_value = "white-angle")]
     quantize: QuantizeMode,
+    /// How the bias instability B is generated.
+    #[arg(long, value_enum, default_value = "markov")]
+    flicker: FlickerFlag,
     /// Unit of the rate columns.
     #[arg(long, default_value = "deg/s")]
     unit: String,
@@ -705,9 +718,15 @@ fn modeled(sim: &Simulation) -> String {
     }
     if sim.modeled().contains(&Term::RandomDrift) {
         let n = &sim.coefficients().noise;
+        let flicker = match (sim.flicker_method(), sim.flicker_plateau()) {
+            (Some(method), Some((lo, hi))) => {
+                format!("B ({} flicker, plateau m = {lo}..{hi})", method.name())
+            }
+            _ => "B".to_string(),
+        };
         let parts: Vec<&str> = [
             (n.n > 0.0, "N"),
-            (n.b > 0.0, "B"),
+            (n.b > 0.0, flicker.as_str()),
             (n.k > 0.0, "K"),
             (n.r != 0.0, "R"),
             (n.q > 0.0, "Q"),
@@ -810,6 +829,12 @@ fn prepare(a: &RunArgs, spec: Option<&Spec>) -> Result<(Simulation, Unit, Option
         sample_rate,
         quantization,
     )
+    .and_then(|sim| {
+        sim.with_flicker(match a.flicker {
+            FlickerFlag::Markov => FlickerMethod::MarkovSum,
+            FlickerFlag::Kasdin => FlickerMethod::Kasdin,
+        })
+    })
     .map_err(|e| Usage(e.to_string()))?;
     Ok((sim, unit, device))
 }

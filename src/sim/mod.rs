@@ -8,15 +8,16 @@
 mod bandwidth;
 mod error;
 pub mod flicker;
+pub mod markov_flicker;
 mod noise;
 pub mod rng;
 mod scene;
 mod simulator;
 
 pub use error::SimError;
-pub use noise::RandomDrift;
+pub use noise::{FlickerDesign, RandomDrift};
 pub use scene::{
     Conditions, EARTH_RATE, Orientation, STANDARD_GRAVITY, Scene, Segment, Stimulus, TableMotion,
     TemperatureCourse, TemperatureLeg,
 };
-pub use simulator::{Quantization, RunError, Sample, Simulation};
+pub use simulator::{FlickerMethod, Quantization, RunError, Sample, Simulation};

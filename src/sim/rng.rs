@@ -28,7 +28,8 @@ pub enum Stream {
     BiasInstability,
     /// K, rate random walk.
     RateRandomWalk,
-    /// Q, white angle noise.
+    /// Q, white angle noise, when N is not given (with N, the two are one moving average drawn
+    /// from the N stream; see `noise.rs`).
     Quantization,
     /// The i-th Markov term.
     Markov(usize),

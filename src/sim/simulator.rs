@@ -4,7 +4,8 @@
 use super::SimError;
 use super::bandwidth::SecondOrder;
 use super::flicker::{self, FlickerFilter};
-use super::noise::RandomDrift;
+use super::markov_flicker::MarkovFlicker;
+use super::noise::{FlickerDesign, RandomDrift};
 use super::scene::{Conditions, Scene, Segment, Stimulus};
 use crate::model::{Coefficients, Inputs, OutputType, Term};
 
@@ -21,6 +22,29 @@ pub enum Quantization {
     /// whole-angle or pulse output accumulates the exact angle and emits the whole LSB crossed, the
     /// residue carried, so the angle error stays within one LSB (this is the case Q = LSB/√12 models).
     OutputWord,
+}
+
+/// How the bias instability (flicker) term is generated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FlickerMethod {
+    /// The default for every scene: a multirate sum of Markov processes whose exact Allan
+    /// deviation is within 0.1 % of 0.664·B from m = 16 to the record's largest cluster size,
+    /// at under one normal deviate per sample ([`super::markov_flicker`]).
+    MarkovSum,
+    /// Kasdin's fractional differencing: a true 1/f spectrum down to 1/(L·Δt) and the aliased 1/f
+    /// variance at short τ (for PSD work and m < 16), its plateau within 1 % for 8 ≤ m ≤ L/64, at
+    /// two FFTs of 2L points per L samples ([`super::flicker`]).
+    Kasdin,
+}
+
+impl FlickerMethod {
+    /// The method's name as the command line spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            FlickerMethod::MarkovSum => "markov",
+            FlickerMethod::Kasdin => "kasdin",
+        }
+    }
 }
 
 /// One simulated sample (SI, temperatures in °C).
@@ -60,8 +84,8 @@ pub struct Simulation {
     bandwidth: bool,
     turn_on: bool,
     harmonics: bool,
-    /// The flicker filter, planned once for every trial (when B is given).
-    flicker: Option<FlickerFilter>,
+    /// The flicker generator, planned once for every trial (when B is given).
+    flicker: Option<FlickerDesign>,
 }
 
 /// The stimulus at five points of every segment (at 13 %, 32 %, 51 %, 70 % and 89 % of it), enough
@@ -272,7 +296,9 @@ impl Simulation {
         let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
         let samples: usize = segments.iter().map(|s| s.1).sum();
         let flicker = if c.noise.b > 0.0 {
-            Some(FlickerFilter::new(flicker::filter_length(samples))?)
+            Some(FlickerDesign::MarkovSum(MarkovFlicker::for_record(
+                samples,
+            )?))
         } else {
             None
         };
@@ -291,14 +317,49 @@ impl Simulation {
         })
     }
 
-    /// Uses a flicker filter of `length` taps (a power of two) instead of the default (the record
-    /// length rounded up to a power of two): shorter is faster (cost ∝ log L per sample) and narrows
-    /// the τ range of the plateau to m ≤ L/64 (see [`super::flicker`]).
-    pub fn with_flicker_filter_length(mut self, length: usize) -> Result<Simulation, SimError> {
+    /// Generates the flicker term by `method` (the default is [`FlickerMethod::MarkovSum`]); Kasdin's
+    /// filter has the record length rounded up to a power of two as its length.
+    pub fn with_flicker(mut self, method: FlickerMethod) -> Result<Simulation, SimError> {
         if self.flicker.is_some() {
-            self.flicker = Some(FlickerFilter::new(length)?);
+            let samples = self.samples();
+            self.flicker = Some(match method {
+                FlickerMethod::MarkovSum => {
+                    FlickerDesign::MarkovSum(MarkovFlicker::for_record(samples)?)
+                }
+                FlickerMethod::Kasdin => {
+                    FlickerDesign::Kasdin(FlickerFilter::new(flicker::filter_length(samples))?)
+                }
+            });
         }
         Ok(self)
+    }
+
+    /// Generates the flicker term by Kasdin's filter with `length` taps (a power of two): shorter is
+    /// faster (cost ∝ log L per sample) and narrows the τ range of the plateau to m ≤ L/64 (see
+    /// [`super::flicker`]).
+    pub fn with_flicker_filter_length(mut self, length: usize) -> Result<Simulation, SimError> {
+        if self.flicker.is_some() {
+            self.flicker = Some(FlickerDesign::Kasdin(FlickerFilter::new(length)?));
+        }
+        Ok(self)
+    }
+
+    /// How the flicker term is generated, when B is modeled.
+    pub fn flicker_method(&self) -> Option<FlickerMethod> {
+        self.flicker.as_ref().map(|f| match f {
+            FlickerDesign::Kasdin(_) => FlickerMethod::Kasdin,
+            FlickerDesign::MarkovSum(_) => FlickerMethod::MarkovSum,
+        })
+    }
+
+    /// The flicker generator's plateau: the cluster sizes m (τ = m/sample rate) over which its
+    /// exact Allan deviation is within its stated tolerance of 0.664·B (0.1 % for the Markov sum,
+    /// 1 % for Kasdin's filter).
+    pub fn flicker_plateau(&self) -> Option<(usize, usize)> {
+        self.flicker.as_ref().map(|f| match f {
+            FlickerDesign::Kasdin(filter) => flicker::plateau_range(filter.length()),
+            FlickerDesign::MarkovSum(sum) => sum.range(),
+        })
     }
 
     /// The terms of 8.3 this simulation models, in the order of 8.3.
@@ -378,6 +439,30 @@ impl Simulation {
                 dr[..take].iter_mut().for_each(|v| *v = 0.0);
                 drift.add_to(&mut dr[..take]).map_err(RunError::Sim)?;
                 out.clear();
+                if let (Some((s, op)), false) =
+                    (&fixed, self.quantization == Quantization::OutputWord)
+                {
+                    // the common case in one tight loop: a constant stretch, no output word
+                    out.extend(dr[..take].iter().enumerate().map(|(k, random)| {
+                        let output = op.output(*random);
+                        Sample {
+                            time_s: (global + k) as f64 * dt,
+                            rate: output * op.rate_per_output,
+                            output,
+                            true_rate: s.omega[0],
+                            table_rate: s.table_rate,
+                            temperature_c: s.temperature_c,
+                            accel_ms2: s.acceleration[0],
+                            segment: index as u32,
+                            position: segment.position,
+                            direction,
+                        }
+                    }));
+                    sink(&out).map_err(RunError::Sink)?;
+                    i += take;
+                    global += take;
+                    continue;
+                }
                 for (k, random) in dr[..take].iter().enumerate() {
                     let time_s = (global + k) as f64 * dt;
                     let (s, op, powered) = match &fixed {
