@@ -4,6 +4,7 @@
 pub mod consistency;
 mod resonator;
 pub mod rules;
+pub mod simulate;
 pub mod testability;
 
 use serde::Serialize;

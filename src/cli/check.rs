@@ -6,8 +6,10 @@ use std::process::ExitCode;
 use clap::{Args, ValueEnum};
 
 use super::{EXIT_FINDINGS, EXIT_USAGE};
+use crate::check::simulate::{self, NotSimulated, Settings, SimulationResult};
 use crate::check::{self, FileReport, Options};
 use crate::diagnostic::Severity;
+use crate::quantity::format_sig;
 use crate::report;
 
 /// Output format of `check`.
@@ -62,6 +64,17 @@ pub struct CheckArgs {
     /// Print only findings, no summary line.
     #[arg(long, short)]
     quiet: bool,
+    /// Run the virtual test bench: simulate devices at fractions of each limit through the procedure
+    /// that verifies it (testability/simulated-resolution).
+    #[arg(long)]
+    simulate: bool,
+    /// Trials per simulated fraction (with --simulate).
+    #[arg(long, default_value_t = simulate::DEFAULT_TRIALS, requires = "simulate",
+          value_parser = clap::value_parser!(u32).range(1..=i64::from(simulate::MAX_TRIALS)))]
+    trials: u32,
+    /// Seed of the simulations (with --simulate).
+    #[arg(long, default_value_t = simulate::DEFAULT_SEED, requires = "simulate")]
+    seed: u64,
 }
 
 pub fn run(args: CheckArgs) -> ExitCode {
@@ -69,9 +82,22 @@ pub fn run(args: CheckArgs) -> ExitCode {
         release: args.release,
         ..Options::default()
     };
+    let settings = Settings {
+        trials: args.trials,
+        seed: args.seed,
+    };
     let mut reports: Vec<FileReport> = Vec::new();
+    let mut benches: Vec<Bench> = Vec::new();
     for path in &args.files {
         match std::fs::read(path) {
+            Ok(bytes) if args.simulate => {
+                let r = simulate::check(path, &bytes, options, settings);
+                reports.push(r.report);
+                benches.push(Bench {
+                    results: r.simulation,
+                    not_simulated: r.not_simulated,
+                });
+            }
             Ok(bytes) => reports.push(check::check(path, &bytes, options)),
             Err(e) => {
                 eprintln!("error: cannot read {path}: {e}");
@@ -84,6 +110,7 @@ pub fn run(args: CheckArgs) -> ExitCode {
         None => Severity::Error,
     };
     let text = match args.format {
+        Format::Json if args.simulate => simulated_json(&reports, &benches),
         Format::Json => report::json(&reports),
         Format::Sarif => report::sarif(&reports),
         Format::Junit => report::junit(&reports, fail_at),
@@ -96,7 +123,13 @@ pub fn run(args: CheckArgs) -> ExitCode {
                         && std::io::stdout().is_terminal()
                 }
             };
-            let mut s: String = reports.iter().map(|r| report::human(r, color)).collect();
+            let mut s = String::new();
+            for (i, r) in reports.iter().enumerate() {
+                s.push_str(&report::human(r, color));
+                if let Some(b) = benches.get(i) {
+                    s.push_str(&table(&r.path, b, settings));
+                }
+            }
             if !args.quiet {
                 s.push_str(&report::summary(&reports));
                 s.push('\n');
@@ -115,4 +148,90 @@ pub fn run(args: CheckArgs) -> ExitCode {
     } else {
         ExitCode::SUCCESS
     }
+}
+
+/// The bench results of one file.
+struct Bench {
+    results: Vec<SimulationResult>,
+    not_simulated: Vec<NotSimulated>,
+}
+
+/// `{"files": [{"path", "diagnostics", "trace", "simulation"}]}`.
+fn simulated_json(reports: &[FileReport], benches: &[Bench]) -> String {
+    #[derive(serde::Serialize)]
+    struct File<'a> {
+        #[serde(flatten)]
+        report: &'a FileReport,
+        simulation: &'a [SimulationResult],
+        not_simulated: &'a [NotSimulated],
+    }
+    #[derive(serde::Serialize)]
+    struct Out<'a> {
+        files: Vec<File<'a>>,
+    }
+    let files = reports
+        .iter()
+        .zip(benches)
+        .map(|(report, b)| File {
+            report,
+            simulation: &b.results,
+            not_simulated: &b.not_simulated,
+        })
+        .collect();
+    let mut s = serde_json::to_string_pretty(&Out { files })
+        .expect("reports serialize: plain strings, numbers and lists");
+    s.push('\n');
+    s
+}
+
+/// The human table of one file's bench.
+fn table(path: &str, bench: &Bench, settings: Settings) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    if bench.results.is_empty() && bench.not_simulated.is_empty() {
+        let _ = writeln!(
+            s,
+            "{path}: no requirement is verified by a simulated procedure\n"
+        );
+        return s;
+    }
+    let _ = writeln!(
+        s,
+        "{path}: simulated test bench, {} trials per fraction, seed {}",
+        settings.trials, settings.seed
+    );
+    let head: Vec<String> = simulate::FRACTIONS
+        .iter()
+        .map(|f| format!("p({})", format_sig(*f, 3)))
+        .collect();
+    let _ = writeln!(
+        s,
+        "  {:<10} {:<16} {:<9} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>7}",
+        "clause", "quantity", "procedure", head[0], head[1], head[2], head[3], "±se", "r", "time"
+    );
+    for r in &bench.results {
+        let p: Vec<String> = r
+            .pass_probability
+            .iter()
+            .map(|p| format!("{p:.3}"))
+            .collect();
+        let se = r.std_error.iter().copied().fold(0.0, f64::max);
+        let factor = r
+            .resolution_factor
+            .map_or_else(|| "> 2".to_owned(), |r| format!("{r:.2}"));
+        let _ = writeln!(
+            s,
+            "  {:<10} {:<16} {:<9} {:>6} {:>6} {:>6} {:>6} {:>6.3} {:>6} {:>6.1}s",
+            r.requirement, r.symbol, r.procedure, p[0], p[1], p[2], p[3], se, factor, r.seconds
+        );
+    }
+    for n in &bench.not_simulated {
+        let _ = writeln!(
+            s,
+            "  {:<10} not simulated ({}): {}",
+            n.requirement, n.procedure, n.reason
+        );
+    }
+    s.push('\n');
+    s
 }

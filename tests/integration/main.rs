@@ -10,5 +10,6 @@ mod render;
 mod resonator_rules;
 mod sarif_junit;
 mod schema;
+mod simulate_bench;
 mod spec_check;
 mod testability;

@@ -1,0 +1,163 @@
+//! The 12.12 misalignment test on the bench: the IA misalignment α of 5.3.4.1 through the two fixture
+//! positions and ± table rates of 12.12.3.1, reduced by 12.12.4.1. The device has every stated limit;
+//! its misalignment is f·α, shared equally between ΘX and ΘY as [`crate::device`] shares it.
+//!
+//! The mean indicated rate of each (position, direction) enters 12.12.4.1 with the nominal scale
+//! factor (the indicated rate is the output over the nominal S0, so S = 1 in rate units); the 12.9
+//! scale factor error of a few ppm changes α̂ by as little. The fixture and mounting alignment are not
+//! simulated: `testability/misalignment-fixture` weighs them analytically.
+//!
+//! Reduction: only segment means enter the analysis, so the run is sampled at
+//! [`SAMPLES_PER_REVOLUTION`] samples per table revolution. The mean of the simulated white rate noise
+//! over a segment has variance N²/T for any sample interval, white angle noise contributes its two end
+//! values alone, and the earth-rate components that turn with the table average to zero over whole
+//! revolutions sampled at four or more evenly spaced points per turn.
+
+use std::f64::consts::{SQRT_2, TAU};
+
+use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
+use crate::check::consistency::read::{count, quantity, values};
+use crate::device::{Device, SceneParameters};
+use crate::model::Coefficients;
+use crate::quantity::format_sig;
+use crate::sim::{Conditions, Quantization, RunError, Scene, Simulation};
+use crate::spec::{BlankValue, Spec};
+
+/// Samples per table revolution of the simulated run.
+pub const SAMPLES_PER_REVOLUTION: f64 = 4.0;
+
+const PROCEDURE: &str = "12.12";
+const REQUIREMENT: &str = "5.3.4.1";
+const FAMILY: u64 = 5;
+
+/// One run of both positions through 12.12.4.1.
+struct AlignmentTrial {
+    simulation: Simulation,
+    table_rate: f64,
+}
+
+impl Trial for AlignmentTrial {
+    fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
+        // [position 0, 90] × [positive, negative]: sum and count of the indicated rate.
+        let mut sums = [[(0.0f64, 0usize); 2]; 2];
+        self.simulation
+            .run(seed, id, 4096, |chunk| {
+                for s in chunk {
+                    let p = usize::from(s.position == Some(90));
+                    let d = usize::from(s.direction == Some('-'));
+                    sums[p][d].0 += s.rate;
+                    sums[p][d].1 += 1;
+                }
+                Ok::<(), std::convert::Infallible>(())
+            })
+            .map_err(|e| match e {
+                RunError::Sim(e) => BenchError::Sim(e),
+                RunError::Sink(never) => match never {},
+            })?;
+        let mean = |(s, n): (f64, usize)| s / n.max(1) as f64;
+        let position = |p: [(f64, usize); 2]| PositionOutputs {
+            positive: mean(p[0]),
+            negative: mean(p[1]),
+        };
+        let m =
+            input_axis_misalignment(position(sums[0]), position(sums[1]), 1.0, self.table_rate)?;
+        Ok(m.alpha)
+    }
+}
+
+/// The 12.12.3.1 positive table rate (the nominal of a toleranced value).
+fn table_rate(spec: &Spec) -> Option<(&crate::spec::Filled, f64)> {
+    values(spec, "12.12.3.1", "positive table rate").find_map(|f| match &f.value {
+        BlankValue::Tolerance(t) => Some((f, t.nominal.si_difference())),
+        BlankValue::Quantity(q) => Some((f, q.si_difference())),
+        _ => None,
+    })
+}
+
+/// The misalignment bench of `spec`, when 5.3.4.1 is stated and the 12.12.3.1 run set up (its table
+/// rate or revolutions stated).
+pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
+    let Some((filled, limit)) =
+        quantity(spec, REQUIREMENT, "misalignment").filter(|(_, q)| q.si_difference() > 0.0)
+    else {
+        return Vec::new();
+    };
+    let revolutions = count(spec, "12.12.3.1", "number of revolutions");
+    if table_rate(spec).is_none() && revolutions.is_none() {
+        return Vec::new();
+    }
+    let not = |reason: String| {
+        vec![Err(NotSimulated {
+            requirement: REQUIREMENT,
+            procedure: PROCEDURE,
+            reason,
+        })]
+    };
+    let Some((rate_filled, rate)) = table_rate(spec).filter(|(_, r)| r.is_finite() && *r > 0.0)
+    else {
+        return not("12.12.3.1 states no positive table rate".to_owned());
+    };
+    let turns = match revolutions {
+        Some((_, n)) if n.is_finite() && n > 0.0 => n,
+        _ => {
+            return not("12.12.3.1 states no positive number of revolutions".to_owned());
+        }
+    };
+    let sample_rate = SAMPLES_PER_REVOLUTION * rate / TAU;
+    let setup = SceneParameters::from_spec(spec)
+        .map_err(BenchError::from)
+        .and_then(|p| Ok((p, Device::from_spec(spec, 1.0 / sample_rate)?)));
+    let (params, device) = match setup {
+        Ok(s) => s,
+        Err(e) => return not(e.to_string()),
+    };
+    let reference = params.reference_temperature_c.unwrap_or(25.0);
+    let conditions = Conditions {
+        latitude: params.latitude.unwrap_or(0.0),
+        reference_temperature_c: reference,
+        temperature_c: reference,
+        ..Conditions::default()
+    };
+    let scene = Scene::Misalignment {
+        table_rate: rate,
+        revolutions: turns,
+    };
+    let coefficients: Coefficients = device.coefficients;
+    let alpha = limit.si_difference();
+    let mut related = vec![(rate_filled, "positive table rate")];
+    if let Some((f, _)) = revolutions {
+        related.push((f, "number of revolutions"));
+    }
+    let model = format!(
+        "every stated term at its limit, ΘX = ΘY = f·α/√2; sampled {} times per revolution; fixture alignment not simulated",
+        format_sig(SAMPLES_PER_REVOLUTION, 3)
+    );
+    vec![Ok(Bench {
+        requirement: REQUIREMENT,
+        procedure: PROCEDURE,
+        clauses: &["5.3.4.1", "12.12.3.1", "12.12.4.1"],
+        symbol: "IA misalignment",
+        family: FAMILY,
+        filled,
+        limit,
+        related,
+        model,
+        prepare: Box::new(move |f| {
+            let mut c = coefficients.clone();
+            c.misalignment_x = f * alpha / SQRT_2;
+            c.misalignment_y = f * alpha / SQRT_2;
+            let simulation = Simulation::new(
+                &c,
+                &scene,
+                &conditions,
+                sample_rate,
+                Quantization::WhiteAngleNoise,
+            )?;
+            Ok(Box::new(AlignmentTrial {
+                simulation,
+                table_rate: rate,
+            }) as Box<dyn Trial>)
+        }),
+    })]
+}

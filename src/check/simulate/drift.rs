@@ -1,0 +1,246 @@
+//! The 12.11 drift run on the bench: N, B and K of 5.3.3.2.a–c through the static run of 12.11.3.1
+//! with the document's record length, orientation and latitude, reduced by the overlapping Allan
+//! variance and its coefficient fit (12.11.4.1.2 b), `analysis::allan_fit`). The device has every
+//! stated limit (the bias and the other noise terms too); the coefficient under test is f × its limit.
+//!
+//! Reduction: a record is simulated with at most [`MAX_SAMPLES`] samples. Where the stated sample
+//! interval τ0 would give more, the run is simulated at D·τ0 (D the smallest power of two that fits)
+//! and the fit reads the octave cluster times from D·τ0 up. This is exact for N and Q (white rate
+//! and white angle noise at D·τ0 are the D-sample means of those at τ0) and for R, and holds for B
+//! and K at every τ ≫ D·τ0 where they matter; what is lost is the cluster times below D·τ0, where
+//! only N and Q are read and their estimate already rests on tens of thousands of samples.
+
+use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use crate::analysis::allan::{TauSet, overlapping_allan_variance};
+use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
+use crate::check::consistency::read::quantity;
+use crate::device::{Device, SceneParameters};
+use crate::model::Coefficients;
+use crate::quantity::format_sig;
+use crate::sim::{Conditions, Orientation, Quantization, Scene, Simulation};
+use crate::spec::Spec;
+
+/// Most samples of one simulated drift record.
+pub const MAX_SAMPLES: usize = 1 << 14;
+
+const PROCEDURE: &str = "12.11";
+
+/// The coefficients 12.11.4.1.2 b) fits and a bench verifies: clause, symbol, stream family, and
+/// how to scale the device's coefficient and read the fitted one.
+struct Coefficient {
+    clause: &'static str,
+    symbol: &'static str,
+    clauses: &'static [&'static str],
+    family: u64,
+    scale: fn(&mut Coefficients, f64),
+    read: fn(&DriftCoefficients) -> f64,
+}
+
+const COEFFICIENTS: [Coefficient; 3] = [
+    Coefficient {
+        clause: "5.3.3.2.a",
+        symbol: "N",
+        clauses: &["5.3.3.2.a", "12.11.3.1", "12.11.4.1.2"],
+        family: 0,
+        scale: |c, f| c.noise.n *= f,
+        read: |d| d.n,
+    },
+    Coefficient {
+        clause: "5.3.3.2.b",
+        symbol: "B",
+        clauses: &["5.3.3.2.b", "12.11.3.1", "12.11.4.1.2"],
+        family: 1,
+        scale: |c, f| c.noise.b *= f,
+        read: |d| d.b,
+    },
+    Coefficient {
+        clause: "5.3.3.2.c",
+        symbol: "K",
+        clauses: &["5.3.3.2.c", "12.11.3.1", "12.11.4.1.2"],
+        family: 2,
+        scale: |c, f| c.noise.k *= f,
+        read: |d| d.k,
+    },
+];
+
+/// The stated drift run, reduced: the device at every limit, the scene and the simulated interval.
+struct DriftRun {
+    coefficients: Coefficients,
+    scene: Scene,
+    conditions: Conditions,
+    /// The simulated sample interval D·τ0 (s).
+    interval: f64,
+    /// What the simulation models and reduces.
+    model: String,
+}
+
+impl DriftRun {
+    fn from_spec(spec: &Spec, record: f64, tau0: f64) -> Result<DriftRun, BenchError> {
+        if !(record.is_finite() && record > 0.0 && tau0.is_finite() && tau0 > 0.0) {
+            return Err(BenchError::Parameter(
+                "the 12.11.3.1 record length and sample interval must be positive".to_owned(),
+            ));
+        }
+        let stated = (record / tau0).floor();
+        if stated < 8.0 {
+            return Err(BenchError::Parameter(format!(
+                "a {} s record sampled every {} s has fewer than 8 samples: no Allan variance",
+                format_sig(record, 3),
+                format_sig(tau0, 3)
+            )));
+        }
+        let mut d = 1.0f64;
+        while stated / d > MAX_SAMPLES as f64 {
+            d *= 2.0;
+        }
+        let interval = d * tau0;
+        let params = SceneParameters::from_spec(spec)?;
+        let device = Device::from_spec(spec, interval)?;
+        let reference = params.reference_temperature_c.unwrap_or(25.0);
+        let conditions = Conditions {
+            latitude: params.latitude.unwrap_or(0.0),
+            reference_temperature_c: reference,
+            temperature_c: reference,
+            ..Conditions::default()
+        };
+        let scene = Scene::Drift {
+            orientation: params.orientation.unwrap_or(Orientation::IraUp),
+            duration: record,
+        };
+        let simulated = (stated / d).floor();
+        let reduced = if d > 1.0 {
+            format!(
+                "; simulated every {} s instead of {} s ({} of {} samples), the fit reading τ ≥ {} s",
+                format_sig(interval, 3),
+                format_sig(tau0, 3),
+                simulated,
+                stated,
+                format_sig(interval, 3)
+            )
+        } else {
+            String::new()
+        };
+        let noise = &device.coefficients.noise;
+        let stated_terms: Vec<&str> = [
+            ("N", noise.n),
+            ("B", noise.b),
+            ("K", noise.k),
+            ("R", noise.r),
+            ("Q", noise.q),
+        ]
+        .iter()
+        .filter(|(_, v)| *v > 0.0)
+        .map(|(s, _)| *s)
+        .collect();
+        let model = format!(
+            "random drift {} at the stated limits, the one under test at f × its limit{reduced}",
+            stated_terms.join(", ")
+        );
+        Ok(DriftRun {
+            coefficients: device.coefficients,
+            scene,
+            conditions,
+            interval,
+            model,
+        })
+    }
+}
+
+/// One drift record through 12.11.4.1.2 b).
+struct DriftTrial {
+    simulation: Simulation,
+    interval: f64,
+    read: fn(&DriftCoefficients) -> f64,
+}
+
+impl Trial for DriftTrial {
+    fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
+        let rates = self.simulation.rates(seed, id)?;
+        let avar = overlapping_allan_variance(&rates, self.interval, &TauSet::Octave)?;
+        let fit = fit_drift_coefficients(&avar)?;
+        Ok((self.read)(&fit.fit))
+    }
+}
+
+/// The drift benches of `spec`: one per stated N, B, K when the document sets up the 12.11.3.1 run
+/// (states its record length or sample interval).
+pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
+    let record = quantity(spec, "12.11.3.1", "record length");
+    let interval = quantity(spec, "12.11.3.1", "sample interval");
+    if record.is_none() && interval.is_none() {
+        return Vec::new();
+    }
+    let stated: Vec<_> = COEFFICIENTS
+        .iter()
+        .filter_map(|c| {
+            quantity(spec, c.clause, c.symbol)
+                .filter(|(_, q)| q.si_difference() > 0.0)
+                .map(|(f, q)| (c, f, q))
+        })
+        .collect();
+    if stated.is_empty() {
+        return Vec::new();
+    }
+    let run = match (record, interval) {
+        (Some((_, t)), Some((_, tau0))) => {
+            DriftRun::from_spec(spec, t.si_difference(), tau0.si_difference())
+        }
+        _ => Err(BenchError::Parameter(
+            "12.11.3.1 states no record length or no sample interval".to_owned(),
+        )),
+    };
+    let run = match run {
+        Ok(run) => std::rc::Rc::new(run),
+        Err(e) => {
+            return stated
+                .into_iter()
+                .map(|(c, _, _)| {
+                    Err(NotSimulated {
+                        requirement: c.clause,
+                        procedure: PROCEDURE,
+                        reason: e.to_string(),
+                    })
+                })
+                .collect();
+        }
+    };
+    let related: Vec<_> = [(record, "record length"), (interval, "sample interval")]
+        .into_iter()
+        .filter_map(|(q, label)| q.map(|(f, _)| (f, label)))
+        .collect();
+    stated
+        .into_iter()
+        .map(|(c, filled, limit)| {
+            let run = std::rc::Rc::clone(&run);
+            let scale = c.scale;
+            let read = c.read;
+            Ok(Bench {
+                requirement: c.clause,
+                procedure: PROCEDURE,
+                clauses: c.clauses,
+                symbol: c.symbol,
+                family: c.family,
+                filled,
+                limit,
+                related: related.clone(),
+                model: run.model.clone(),
+                prepare: Box::new(move |f| {
+                    let mut coefficients = run.coefficients.clone();
+                    scale(&mut coefficients, f);
+                    let simulation = Simulation::new(
+                        &coefficients,
+                        &run.scene,
+                        &run.conditions,
+                        1.0 / run.interval,
+                        Quantization::WhiteAngleNoise,
+                    )?;
+                    Ok(Box::new(DriftTrial {
+                        simulation,
+                        interval: run.interval,
+                        read,
+                    }) as Box<dyn Trial>)
+                }),
+            })
+        })
+        .collect()
+}
