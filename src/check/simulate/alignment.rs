@@ -161,3 +161,32 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         }),
     })]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::simulate::{FRACTIONS, NOISE_FREE};
+
+    #[test]
+    fn the_noise_free_device_reports_its_misalignment() {
+        let spec = crate::spec::load("t.yaml", NOISE_FREE.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        let bench = benches(&spec).pop().unwrap().unwrap();
+        let alpha = bench.limit.si_difference();
+        // 8.3: the indicated rate is (I + D)/(1 + εK) with the stated εK0 = +1000 ppm, so
+        // 12.12.4.1 sees δ = Θ/(1 + εK0) in each position; the earth-rate terms that turn with the
+        // table sum to zero over the whole revolutions. What is left is asin's second order,
+        // α̂/sin α̂ − 1 ≤ α̂²/6, and rounding.
+        for f in FRACTIONS {
+            let trial = (bench.prepare)(f).unwrap();
+            let estimate = trial.estimate(0, 0).unwrap();
+            let expected = f * alpha / 1.001;
+            let tolerance = expected * expected / 6.0 + 1e-12;
+            assert!(
+                (estimate / expected - 1.0).abs() <= tolerance,
+                "f = {f}: {estimate} against {expected}"
+            );
+        }
+    }
+}

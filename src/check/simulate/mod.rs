@@ -393,3 +393,43 @@ pub fn check(path: &str, bytes: &[u8], options: Options, settings: Settings) -> 
         not_simulated: bench.not_simulated,
     }
 }
+
+/// A document without random drift limits: its simulated devices are noise free, so every trial
+/// gives the procedure's systematic result.
+#[cfg(test)]
+pub(super) const NOISE_FREE: &str = "
+gyro:
+  mode: force-rebalance
+  output: digital
+requirements:
+  scale_factor:
+    ranges:
+      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
+    errors:
+      linearity:
+        of_full_scale: 300 ppm
+  input_axis_alignment:
+    misalignment:
+      limit: 1000 urad
+tests:
+  scale_factor_series:
+    errors:
+      linearity:
+        classes: [acceptance]
+    setup:
+      rates:
+        - {input_rate: 300 deg/s, direction: positive, revolutions: 30, measurements: 3}
+        - {input_rate: 100 deg/s, direction: positive, revolutions: 10, measurements: 3}
+        - {input_rate: 10 deg/s, direction: positive, revolutions: 1, measurements: 3}
+        - {input_rate: 10 deg/s, direction: negative, revolutions: 1, measurements: 3}
+        - {input_rate: 100 deg/s, direction: negative, revolutions: 10, measurements: 3}
+        - {input_rate: 300 deg/s, direction: negative, revolutions: 30, measurements: 3}
+  alignment_series:
+    misalignment:
+      classes: [acceptance]
+    setup:
+      table_rate: 0.1745 rad/s ± 0.00002 rad/s
+      revolutions: 10
+project:
+  latitude: 45 deg
+";

@@ -317,3 +317,32 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         }),
     })]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::simulate::{FRACTIONS, NOISE_FREE};
+
+    #[test]
+    fn the_noise_free_device_reports_the_sized_linearity_error() {
+        let spec = crate::spec::load("t.yaml", NOISE_FREE.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        let bench = benches(&spec).pop().unwrap().unwrap();
+        let limit = bench.limit.si_difference();
+        for f in FRACTIONS {
+            let trial = (bench.prepare)(f).unwrap();
+            let estimate = trial.estimate(0, 0).unwrap();
+            // The reported error departs from proportionality in the coefficient by a relative
+            // O(εK at full scale); each proportional correction multiplies the departure by that,
+            // so two leave O(εK_fs²). The largest fit residual of a cubic over these rates is more
+            // than a tenth of εK_fs (in units of full scale), so εK_fs < 10·f·limit.
+            let tolerance = (10.0 * f * limit).powi(2);
+            assert!(
+                (estimate / (f * limit) - 1.0).abs() <= tolerance,
+                "f = {f}: {estimate} against {}",
+                f * limit
+            );
+        }
+    }
+}
