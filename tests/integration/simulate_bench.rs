@@ -317,3 +317,35 @@ fn the_examples_on_the_bench() {
         }
     }
 }
+
+#[test]
+fn a_run_too_long_to_simulate_is_listed_not_run() {
+    let text = std::fs::read_to_string(root().join(GOOD)).unwrap();
+    let huge = text.replace(
+        "      revolutions: 10\nproject:",
+        "      revolutions: 1000000000\nproject:",
+    );
+    assert_ne!(huge, text);
+    let spec = spec::load("huge.yaml", huge.as_bytes(), Limits::default())
+        .spec
+        .unwrap();
+    let report = simulate::bench(
+        &spec,
+        Settings {
+            trials: 2,
+            ..Settings::default()
+        },
+    );
+    // 4 runs × 4 samples per revolution × 10^9 revolutions = 1.6e10 samples per trial.
+    let n = report
+        .not_simulated
+        .iter()
+        .find(|n| n.requirement == "5.3.4.1")
+        .expect("the misalignment run is not simulated");
+    assert!(
+        n.reason.contains("1.6e10 samples per trial"),
+        "{}",
+        n.reason
+    );
+    assert!(report.results.iter().all(|r| r.requirement != "5.3.4.1"));
+}

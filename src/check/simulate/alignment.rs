@@ -15,7 +15,7 @@
 
 use std::f64::consts::{SQRT_2, TAU};
 
-use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial};
 use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use crate::check::consistency::read::{count, quantity, values};
 use crate::device::{Device, SceneParameters};
@@ -104,6 +104,16 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             return not("12.12.3.1 states no positive number of revolutions".to_owned());
         }
     };
+    // Two positions × two directions of `turns` revolutions each.
+    let samples = 4.0 * (SAMPLES_PER_REVOLUTION * turns).round();
+    if samples > MAX_TRIAL_SAMPLES {
+        return not(format!(
+            "{turns} revolutions need {} samples per trial at {} per revolution; the bench simulates at most {}",
+            format_sig(samples, 2),
+            SAMPLES_PER_REVOLUTION,
+            MAX_TRIAL_SAMPLES
+        ));
+    }
     let sample_rate = SAMPLES_PER_REVOLUTION * rate / TAU;
     let setup = SceneParameters::from_spec(spec)
         .map_err(BenchError::from)
@@ -131,7 +141,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     }
     let model = format!(
         "every stated term at its limit, ΘX = ΘY = f·α/√2; sampled {} times per revolution; fixture alignment not simulated",
-        format_sig(SAMPLES_PER_REVOLUTION, 3)
+        SAMPLES_PER_REVOLUTION
     );
     vec![Ok(Bench {
         requirement: REQUIREMENT,

@@ -49,6 +49,10 @@ pub const DEFAULT_SEED: u64 = 1431;
 /// Most trials per fraction (the trial index has 32 bits of the stream id).
 pub const MAX_TRIALS: u32 = 1 << 24;
 
+/// Most samples one trial of a rate-table procedure may simulate (a document asking for more
+/// revolutions is not put on the bench rather than run for hours).
+pub const MAX_TRIAL_SAMPLES: f64 = (1u64 << 22) as f64;
+
 /// The code of the bench's findings.
 pub const CODE: &str = "testability/simulated-resolution";
 

@@ -25,7 +25,7 @@
 
 use std::f64::consts::TAU;
 
-use super::{Bench, BenchError, Candidate, NotSimulated, Trial, scene_id};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial, scene_id};
 use crate::analysis::scale_factor::{RateMeasurement, ScaleFactorResult, scale_factor};
 use crate::check::consistency::read::{quantity, sibling, values};
 use crate::device::{Device, SceneParameters};
@@ -132,6 +132,26 @@ impl Series {
             MIN_SAMPLES / longest,
         ));
         Series { scenes, conditions }
+    }
+
+    /// The samples of one trial of the series.
+    fn samples(&self) -> f64 {
+        self.scenes
+            .iter()
+            .map(|(scene, rate)| match scene {
+                Scene::ScaleFactor {
+                    rates,
+                    revolutions,
+                    measurements,
+                    ..
+                } => {
+                    let each = revolutions * TAU / rates[0].abs();
+                    (each * rate).round() * f64::from(*measurements)
+                }
+                Scene::Drift { duration, .. } => (duration * rate).round(),
+                _ => 0.0,
+            })
+            .sum()
     }
 
     fn simulations(&self, c: &Coefficients) -> Result<Vec<Simulation>, BenchError> {
@@ -263,6 +283,14 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             ..Conditions::default()
         };
         let series = Series::new(&rows, conditions);
+        if series.samples() > MAX_TRIAL_SAMPLES {
+            return Err(BenchError::Parameter(format!(
+                "the rate table needs {} samples per trial at {} per revolution; the bench simulates at most {}",
+                format_sig(series.samples(), 2),
+                SAMPLES_PER_REVOLUTION,
+                MAX_TRIAL_SAMPLES
+            )));
+        }
         // A whole-angle output's word interval only converts output to rate: the shortest run's.
         let interval = series
             .scenes
@@ -293,8 +321,8 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     let model = format!(
         "gyro noise, bias and εK0 at their limits, asymmetry at nominal, a quadratic εK sized so that the noise-free series reports f × the limit; {} rate runs sampled {} times per revolution (at least {} per measurement), a zero-rate run as long as the longest measurement; table rate error and alignment not simulated",
         rows.len(),
-        format_sig(SAMPLES_PER_REVOLUTION, 3),
-        format_sig(MIN_SAMPLES, 3),
+        SAMPLES_PER_REVOLUTION,
+        MIN_SAMPLES,
     );
     vec![Ok(Bench {
         requirement: REQUIREMENT,
