@@ -13,7 +13,7 @@
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::quantity::format_sig;
-use crate::resonator::stated::{Stated, StatedMode, StatedResonator};
+use crate::device::resonator::{Stated, StatedMode, StatedResonator};
 use crate::resonator::{Resonator, products};
 use crate::spec::Spec;
 

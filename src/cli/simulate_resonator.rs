@@ -13,7 +13,7 @@ use crate::resonator::fidelity::{Choice, Fidelity};
 use crate::resonator::mechanization::{LoopGains, Mechanization};
 use crate::resonator::products;
 use crate::resonator::scenes::{Interrupt, PrimaryOutput, Run, Scene, SceneKind};
-use crate::resonator::stated::{Stated, StatedError, StatedMode, StatedResonator};
+use crate::device::resonator::{Stated, StatedError, StatedMode, StatedResonator};
 use crate::resonator::stimulus::{RateProfile, Vibration};
 use crate::spec::Spec;
 
@@ -303,7 +303,7 @@ fn build_scene(a: &ResonatorArgs, spec: Option<&Spec>) -> Result<Setting, Setup>
         let spec = spec.expect("only called with a specification");
         located(
             &a.spec,
-            &crate::resonator::stated::missing(spec, needed_for, clause),
+            &crate::device::resonator::missing(spec, needed_for, clause),
         )
     };
     // X.5.1.mode: the mechanization (B.4–B.9).

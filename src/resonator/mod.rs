@@ -6,7 +6,8 @@
 //!
 //! [`mechanization`] holds the open-loop, force-rebalance and whole-angle loops, [`scenes`] the
 //! scenes that pick a fidelity from each one's error estimate, and [`products`] the resonator
-//! quantities a specification's checks use; [`stated`] takes the resonator a specification states.
+//! quantities a specification's checks use. The resonator a specification states is read by
+//! `device::resonator`, so this module knows nothing of documents.
 
 pub mod analytic;
 pub mod averaged;
@@ -18,7 +19,6 @@ pub mod parameters;
 pub mod plant;
 pub mod products;
 pub mod scenes;
-pub mod stated;
 pub mod stimulus;
 
 pub use parameters::{ParameterError, Resonator};

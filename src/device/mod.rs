@@ -25,6 +25,8 @@
 //! 5.3.3.1.1 repeatability and trend, 5.3.4.2: spreads between runs), and the pickoff-asymmetry
 //! sensitivity of 5.3.3.1.2.l (a noise density, not an 8.3 coefficient).
 
+pub mod resonator;
+
 use std::fmt;
 
 use crate::model::{Bandwidth, Coefficients, Markov, ModelError, OutputType};

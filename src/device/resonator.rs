@@ -6,7 +6,7 @@
 
 use std::fmt;
 
-use super::parameters::{ParameterError, Resonator};
+use crate::resonator::parameters::{ParameterError, Resonator};
 use crate::diagnostic::Location;
 use crate::spec::{BlankValue, Filled, Spec};
 
