@@ -369,6 +369,12 @@ pub const RULES: &[Rule] = &[
         "table rate accuracy (and δ²/2 of the alignment) does not resolve the scale factor tolerance, linearity or asymmetry limit (r > 2 error, r > 1.25 warning; linearity and asymmetry always warnings, independent settings assumed)",
     ),
     rule(
+        "testability/scale-factor-noise",
+        Error,
+        "12.9.3.1, 5.3.2.1.1, 5.3.2.1.2, 5.3.3.2.a",
+        "gyro noise (N/√T over the revolutions at a rate, 95 %) and the LSB of an angle output do not resolve the linearity or asymmetry limit (r > 2 error, r > 1.25 warning)",
+    ),
+    rule(
         "testability/transfer-function-frequencies",
         Error,
         "12.15.3, 5.3.11, X.12.15.frequencies",

@@ -169,3 +169,33 @@ fn acceleration_beyond_one_g_needs_a_centrifuge() {
         assert!(message.contains(text), "{text} in {message}");
     }
 }
+
+#[test]
+fn gyro_noise_over_a_short_measurement_hides_linearity_and_asymmetry() {
+    let found = findings("scale-factor-noise.yaml");
+    let noise = all(&found, "testability/scale-factor-noise");
+    assert_eq!(noise.len(), 2, "{found:#?}");
+    // linearity at the worst rate, 1 deg/s over 360 s: σ = 6 (deg/h)/√Hz / √360 s = 0.3162 deg/h
+    // = 87.8 ppm of 3600 deg/h; 1.645σ = 144.4 ppm; r = 200/(200 − 144.4) = 3.60
+    let (message, clauses, severity, line) = parts(noise[0]);
+    assert_eq!((severity.as_str(), line), ("error", 8));
+    assert_eq!(clauses, ["12.9.3.1", "5.3.2.1.1", "5.3.3.2.a"]);
+    for text in ["at 1 deg/s", "360 s", "= 144 ppm", "r = 3.60"] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+    // asymmetry at the best pair, ±100 deg/s over 360 s: 1.645 × √2 × 0.878 ppm = 2.04 ppm;
+    // r = 10/(10 − 2.04) = 1.26, a warning
+    let (message, _, severity, line) = parts(noise[1]);
+    assert_eq!((severity.as_str(), line), ("warning", 10));
+    for text in ["at 100 deg/s", "= 2.04 ppm", "r = 1.26"] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+}
+
+#[test]
+fn long_measurements_resolve_linearity_and_asymmetry() {
+    assert_eq!(
+        findings("scale-factor-noise-pass.yaml"),
+        Vec::<serde_json::Value>::new()
+    );
+}

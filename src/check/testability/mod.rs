@@ -21,7 +21,7 @@ pub const WARNING_FACTOR: f64 = 1.25;
 
 /// Every testability finding of a specification.
 pub fn check(spec: &Spec) -> Vec<Diagnostic> {
-    let rules: [fn(&Spec) -> Vec<Diagnostic>; 12] = [
+    let rules: [fn(&Spec) -> Vec<Diagnostic>; 13] = [
         drift::earth_rate,
         drift::record_length,
         drift::sample_rate,
@@ -31,6 +31,7 @@ pub fn check(spec: &Spec) -> Vec<Diagnostic> {
         scale_factor::temperature_span,
         scale_factor::tilt_acceleration,
         scale_factor::table,
+        scale_factor::measurement_noise,
         transfer::frequencies,
         turn_on::table_rate,
         turn_on::tolerance,

@@ -341,3 +341,121 @@ pub fn table(spec: &Spec) -> Vec<Diagnostic> {
     }
     out
 }
+
+/// One-sided 95 % point of the standard normal: a device's reading exceeds its true value by more
+/// than 1.645σ with 5 % probability.
+const Z_95: f64 = 1.644_853_626_951_472_2;
+
+/// 12.9.3.1 measurement time against the linearity (5.3.2.1.1) and asymmetry (5.3.2.1.2) limits: a
+/// rate Ω measured over n revolutions lasts T = n·2π/|Ω|, over which a gyro at its angle random walk
+/// limit N (5.3.3.2.a) reads the rate with σ = N/√T (IEEE Std 952-1997, C.1), and an angle output
+/// (S0 in angle per LSB) loses up to one LSB at the ends, LSB/T. Relative to Ω, 1.645σ + LSB/T is the
+/// error a device at limit/r must stay clear of with 95 %: r = limit/(limit − error). Linearity is
+/// taken at the worst tabulated rate (12.9.4.2.1 computes it at each input). An asymmetry compares a
+/// positive and a negative reading of one magnitude (√2 of the noise, twice the quantization) at
+/// rates the writer picks (12.9.4.2.2), so it is taken at the best rate tabulated in both directions.
+pub fn measurement_noise(spec: &Spec) -> Vec<Diagnostic> {
+    let Some((nf, n)) = quantity(spec, "5.3.3.2.a", "N") else {
+        return Vec::new();
+    };
+    let lsb = crate::check::consistency::read::scale_factor(
+        spec,
+        crate::quantity::Dimension::ANGLE.checked_div(crate::quantity::Dimension::COUNT),
+    );
+    let points: Vec<(&Filled, &Quantity, f64)> = values(spec, "12.9.3.1", "nominal input rate")
+        .filter_map(|f| {
+            let q = f.value.as_quantity()?;
+            let omega = q.si().abs();
+            let revolutions = match &spec.value_at(&sibling(&f.path, "revolutions"))?.value {
+                BlankValue::Number(v, _) => *v,
+                BlankValue::Quantity(r) if r.unit.is_one() => r.value(),
+                _ => return None,
+            };
+            (omega > 0.0 && revolutions > 0.0)
+                .then(|| (f, q, revolutions * std::f64::consts::TAU / omega))
+        })
+        .collect();
+    // (relative noise σ/Ω, relative quantization LSB/(T·Ω)) of the worst point
+    let error = |(_, q, t): &(&Filled, &Quantity, f64)| {
+        let omega = q.si().abs();
+        let noise = n.si_difference() / t.sqrt() / omega;
+        let quantization = lsb.map_or(0.0, |(_, s)| s.si_difference().abs() / t / omega);
+        (noise, quantization)
+    };
+    let total = |p: &&(&Filled, &Quantity, f64)| {
+        let e = error(p);
+        e.0 + e.1
+    };
+    let worst = points.iter().max_by(|a, b| total(a).total_cmp(&total(b)));
+    // a magnitude tabulated in both directions (to the rounding of the written rates)
+    let paired = |a: &(&Filled, &Quantity, f64)| {
+        points.iter().any(|b| {
+            negative(spec, a.0, a.1) != negative(spec, b.0, b.1)
+                && (a.1.si().abs() - b.1.si().abs()).abs() <= rounding_si(a.1) + rounding_si(b.1)
+        })
+    };
+    let best_pair = points
+        .iter()
+        .filter(|p| paired(p))
+        .min_by(|a, b| total(a).total_cmp(&total(b)));
+    let mut out = Vec::new();
+    let limits = [
+        (
+            "5.3.2.1.1",
+            "linearity error of output",
+            "linearity limit",
+            1.0,
+            1.0,
+            worst,
+        ),
+        (
+            "5.3.2.1.2",
+            "asymmetry limit",
+            "asymmetry limit",
+            std::f64::consts::SQRT_2,
+            2.0,
+            best_pair,
+        ),
+    ];
+    for (clause, blank, name, noise_factor, quantization_factor, at) in limits {
+        let (Some((lf, limit)), Some(point)) = (quantity(spec, clause, blank), at) else {
+            continue;
+        };
+        let (noise, quantization) = error(point);
+        let l = limit.si_difference();
+        if l <= 0.0 {
+            continue;
+        }
+        let e = Z_95 * noise_factor * noise + quantization_factor * quantization;
+        let r = systematic_resolution(e, l);
+        let (wf, rate, t) = point;
+        let q_text = match lsb {
+            Some((sf, s)) => format!(
+                " + {} × LSB/T (LSB {s} {})",
+                format_sig(quantization_factor, 3),
+                cite(sf)
+            ),
+            None => String::new(),
+        };
+        let message = format!(
+            "{name} {limit} {} is not resolved by the 12.9.3.1 measurement at {rate} {} ({} s over its revolutions): 1.645 × {}σ with σ = N/√T for N = {n} {}{q_text} = {} of the rate, {:.0} % of the limit",
+            cite(lf),
+            cite(wf),
+            format_sig(*t, 3),
+            format_sig(noise_factor, 3),
+            cite(nf),
+            ppm(e),
+            100.0 * e / l,
+        );
+        let Some(d) = judge("testability/scale-factor-noise", r, message) else {
+            continue;
+        };
+        let d = d.clauses(["12.9.3.1", clause, "5.3.3.2.a"]);
+        out.push(locate(
+            d,
+            lf,
+            &[(wf, "tabulated rate"), (nf, "5.3.3.2.a N")],
+        ));
+    }
+    out
+}
