@@ -4,10 +4,11 @@
 
 use super::{judge, systematic_resolution};
 use crate::check::consistency::read::{
-    cite, input_rate_limits, locate, ppm, quantity, range, rounding_si, show, sibling, values,
+    cite, input_rate_limits, locate, ppm, quantity, range, rounding_si, scale_factor, show,
+    sibling, values,
 };
 use crate::diagnostic::{Diagnostic, Severity};
-use crate::quantity::{Quantity, STANDARD_GRAVITY, format_sig};
+use crate::quantity::{Dimension, Quantity, STANDARD_GRAVITY, Unit, format_sig};
 use crate::spec::{BlankValue, Filled, Spec};
 
 /// Whether a tabulated 12.9.3.1 rate is in the negative direction: its `direction` choice, or else
@@ -167,7 +168,7 @@ pub fn tilt_acceleration(spec: &Spec) -> Vec<Diagnostic> {
         locate(d, af, &others)
     };
     let clauses = ["12.9.3.2.2", "5.3.2.2.2", "12.9.4.3.2"];
-    let ms2 = crate::quantity::Unit::parse("m/s^2").ok();
+    let ms2 = Unit::parse("m/s^2").ok();
     let in_ms2 = |v: f64| ms2.as_ref().map_or(format_sig(v, 3), |u| show(v, u));
     if needed > g {
         if by_writer_test {
@@ -358,10 +359,7 @@ pub fn measurement_noise(spec: &Spec) -> Vec<Diagnostic> {
     let Some((nf, n)) = quantity(spec, "5.3.3.2.a", "N") else {
         return Vec::new();
     };
-    let lsb = crate::check::consistency::read::scale_factor(
-        spec,
-        crate::quantity::Dimension::ANGLE.checked_div(crate::quantity::Dimension::COUNT),
-    );
+    let lsb = scale_factor(spec, Dimension::ANGLE.checked_div(Dimension::COUNT));
     let points: Vec<(&Filled, &Quantity, f64)> = values(spec, "12.9.3.1", "nominal input rate")
         .filter_map(|f| {
             let q = f.value.as_quantity()?;
