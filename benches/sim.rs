@@ -9,7 +9,8 @@ use std::time::Instant;
 
 use criterion::{BenchmarkId, Criterion, Throughput};
 use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance};
-use cvgspec::analysis::allan_fit::fit_drift_coefficients;
+use cvgspec::analysis::allan_fit::{fit_drift_coefficients, fit_selected_coefficients};
+use cvgspec::analysis::confidence::NoiseType;
 use cvgspec::model::{Coefficients, Markov, NoiseCoefficients, OutputType};
 use cvgspec::sim::{Conditions, Orientation, Quantization, Scene, Simulation};
 use rayon::prelude::*;
@@ -213,18 +214,18 @@ fn monte_carlo_table() {
         "Monte Carlo: N = 0.05 deg/sqrt(h), B = 0.5 deg/h, K = 0.5 (deg/h)/sqrt(h), 10 Hz, {trials} trials per length"
     );
     println!(
-        "fit: cvgspec::analysis weighted NNLS on octave taus; error = fitted/true - 1 (mean ± rms over trials)"
+        "fit: cvgspec::analysis reweighted NNLS of N, B, K, Q (R held at 0) on octave taus; last column: all five fitted; error = fitted/true - 1 (mean ± rms over trials)"
     );
     println!();
     println!(
-        "| record | samples | simulate (s/record) | ADEV+fit (s/record) | N error mean / rms | B error mean / rms | K error mean / rms |"
+        "| record | samples | simulate (s/record) | ADEV+fit (s/record) | N error mean / rms | B error mean / rms | K error mean / rms | K error, R also fitted |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     for hours in [1.0, 4.0, 16.0, 64.0] {
         let samples = (hours * HOUR * rate_hz) as usize;
         let sim = simulation(truth.clone(), 0.0, samples, rate_hz);
         let (mut t_sim, mut t_fit) = (0.0, 0.0);
-        let mut errs = [Vec::new(), Vec::new(), Vec::new()];
+        let mut errs = [Vec::new(), Vec::new(), Vec::new(), Vec::new()];
         for trial in 0..trials {
             let start = Instant::now();
             let rates = sim.rates(1, trial).expect("simulation");
@@ -232,11 +233,23 @@ fn monte_carlo_table() {
             let start = Instant::now();
             let av =
                 overlapping_allan_variance(&rates, 1.0 / rate_hz, &TauSet::Octave).expect("adev");
-            let fit = fit_drift_coefficients(&av).expect("fit");
+            // a stationary drift run: R held at zero
+            let fit = fit_selected_coefficients(
+                &av,
+                &[
+                    NoiseType::AngleRandomWalk,
+                    NoiseType::BiasInstability,
+                    NoiseType::RateRandomWalk,
+                    NoiseType::Quantization,
+                ],
+            )
+            .expect("fit");
             t_fit += start.elapsed().as_secs_f64();
+            let five = fit_drift_coefficients(&av).expect("fit");
             errs[0].push(fit.fit.n / truth.n - 1.0);
             errs[1].push(fit.fit.b / truth.b - 1.0);
             errs[2].push(fit.fit.k / truth.k - 1.0);
+            errs[3].push(five.fit.k / truth.k - 1.0);
         }
         let stat = |v: &[f64]| {
             let n = v.len() as f64;
@@ -245,12 +258,13 @@ fn monte_carlo_table() {
             format!("{:+.1} % / {:.1} %", 100.0 * mean, 100.0 * rms)
         };
         println!(
-            "| {hours} h | {samples} | {:.4} | {:.4} | {} | {} | {} |",
+            "| {hours} h | {samples} | {:.4} | {:.4} | {} | {} | {} | {} |",
             t_sim / trials as f64,
             t_fit / trials as f64,
             stat(&errs[0]),
             stat(&errs[1]),
-            stat(&errs[2])
+            stat(&errs[2]),
+            stat(&errs[3])
         );
     }
 }

@@ -3,7 +3,9 @@
 //! on white rate noise.
 
 use cvgspec::analysis::allan::{AllanPoint, AllanVariance, TauSet, overlapping_allan_variance};
-use cvgspec::analysis::allan_fit::{DriftCoefficients, FLICKER_FACTOR, fit_drift_coefficients};
+use cvgspec::analysis::allan_fit::{
+    DriftCoefficients, FLICKER_FACTOR, FitError, fit_drift_coefficients, fit_selected_coefficients,
+};
 use cvgspec::analysis::confidence::{NoiseType, edf, variance_interval};
 use nalgebra::DMatrix;
 use rand::SeedableRng;
@@ -163,4 +165,42 @@ fn confidence_intervals_cover_white_noise_truth() {
             "n = {n}: {c} of {SEEDS} intervals cover"
         );
     }
+}
+
+/// A fit restricted to some terms holds the others at zero and, on an exact curve of those terms,
+/// recovers them; selecting none is an error, not a zero fit.
+#[test]
+fn selected_terms_fit_holds_the_others_at_zero() {
+    let mut c = gyro();
+    c.r = 0.0;
+    let curve = model_curve(&c);
+    let terms = [
+        NoiseType::AngleRandomWalk,
+        NoiseType::BiasInstability,
+        NoiseType::RateRandomWalk,
+        NoiseType::Quantization,
+    ];
+    let fit = fit_selected_coefficients(&curve, &terms).unwrap().fit;
+    assert_eq!(fit.r, 0.0);
+    // exact data, four well-scaled columns: the solution is exact to rounding amplified by the
+    // scaled condition (< 10, above) over the smallest coefficient's share; 1e-6 bounds it widely
+    for (got, want, name) in [
+        (fit.n, c.n, "N"),
+        (fit.b, c.b, "B"),
+        (fit.k, c.k, "K"),
+        (fit.q, c.q, "Q"),
+    ] {
+        assert!(
+            ((got - want) / want).abs() <= 1e-6,
+            "{name}: {got:e} vs {want:e}"
+        );
+    }
+    let only_n = fit_selected_coefficients(&curve, &[NoiseType::AngleRandomWalk])
+        .unwrap()
+        .fit;
+    assert!(only_n.n > 0.0 && only_n.b == 0.0 && only_n.k == 0.0 && only_n.q == 0.0);
+    assert_eq!(
+        fit_selected_coefficients(&curve, &[]).unwrap_err(),
+        FitError::NoTerms
+    );
 }

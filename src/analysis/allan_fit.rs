@@ -13,8 +13,15 @@
 //! found by trying every support set — the optimum is the unconstrained solution on its own support, so
 //! the best feasible support solution is the NNLS solution.
 //!
-//! The EDF of each point depends on the noise that dominates it, which the fit tells: a first fit uses
-//! angle-random-walk EDFs, a second uses the EDF of each point's dominant fitted term.
+//! The weights are those of the *model* variance, not of the measured one: weighting a point by its
+//! own estimate σ̂² favours the points that came out low, which biases every coefficient low — most
+//! the ones seen only at long τ, where ν is a few and σ̂² spreads over a decade (rate random walk was
+//! fitted 20–70 % low that way). So the fit is iteratively reweighted: a first fit weighted by the
+//! measured σ̂² with angle-random-walk EDFs, then [`REWEIGHTINGS`] refits, each weighted by the
+//! previous fit's σ²(τ) and by the Welch–Satterthwaite EDF of its terms' mix at each point
+//! ([`DriftCoefficients::edf`]): the EDF of the dominant term alone overstates the precision of points
+//! where a term of few degrees of freedom still carries a good part of the variance. With weights fixed
+//! from the model, E[σ̂²] = σ² makes each weighted equation unbiased.
 //!
 //! The read-off values are the classic graphical estimates: the line of each term's slope that touches
 //! the curve from below, e.g. N = min_τ σ(τ)·√τ (its value at τ = 1 in the time unit), B = min σ/0.664.
@@ -52,6 +59,9 @@ const TERMS: [NoiseType; 5] = [
     NoiseType::Quantization,
 ];
 
+/// Refits weighted by the previous fit's model variance.
+pub const REWEIGHTINGS: usize = 4;
+
 /// The flicker plateau factor 2 ln 2 / π (σ = 0.664·B).
 pub const FLICKER_FACTOR: f64 = 2.0 * LN_2 / PI;
 
@@ -83,6 +93,30 @@ impl DriftCoefficients {
             .zip(self.squares())
             .map(|(f, c)| f * c)
             .sum()
+    }
+
+    /// The EDF of the Allan variance at cluster size `n` (τ) of a record of `samples` with these
+    /// coefficients: each term's χ² share combined by Welch–Satterthwaite,
+    /// ν = (Σ s_j)² / Σ (s_j²/ν_j), with s_j the term's variance at τ and ν_j its EDF
+    /// ([`super::confidence::edf`]). A point where a term of few degrees of freedom (rate random walk
+    /// at long τ) carries a third of the variance has close to that term's EDF, not the EDF of the
+    /// dominant one.
+    pub fn edf(&self, samples: usize, n: usize, tau: f64) -> f64 {
+        let f = basis(tau);
+        let c = self.squares();
+        let (mut total, mut spread) = (0.0, 0.0);
+        for j in 0..5 {
+            let s = f[j] * c[j];
+            if s > 0.0 {
+                total += s;
+                spread += s * s / edf(TERMS[j], samples, n);
+            }
+        }
+        if spread > 0.0 {
+            total * total / spread
+        } else {
+            edf(NoiseType::AngleRandomWalk, samples, n)
+        }
     }
 
     /// The term that contributes most at τ (it sets the EDF of that point).
@@ -117,6 +151,8 @@ pub struct NoiseFit {
 pub enum FitError {
     /// The curve has no point with a positive variance (a constant record).
     NoVariance,
+    /// No term was selected for the fit.
+    NoTerms,
 }
 
 impl fmt::Display for FitError {
@@ -126,6 +162,7 @@ impl fmt::Display for FitError {
                 f,
                 "the Allan variance is zero at every tau: there is no random drift to fit"
             ),
+            FitError::NoTerms => write!(f, "no random drift term was selected for the fit"),
         }
     }
 }
@@ -135,6 +172,26 @@ impl std::error::Error for FitError {}
 /// Fits N, B, K, R, Q to an Allan variance curve; points with zero variance carry no information and
 /// are left out of the fit.
 pub fn fit_drift_coefficients(avar: &AllanVariance) -> Result<NoiseFit, FitError> {
+    fit_selected_coefficients(avar, &TERMS)
+}
+
+/// Fits only the `terms` listed (the others are held at zero): for a record known to have no rate
+/// ramp (a stationary drift run), fitting N, B, K, Q without R keeps the last octaves' rise for K,
+/// which R would otherwise share (over two or three octaves the +½ and +1 slopes are barely
+/// distinguishable, and the non-negative split lowers K; see BENCHMARKS.md).
+pub fn fit_selected_coefficients(
+    avar: &AllanVariance,
+    terms: &[NoiseType],
+) -> Result<NoiseFit, FitError> {
+    let allowed: u32 = TERMS
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| terms.contains(t))
+        .map(|(j, _)| 1u32 << j)
+        .sum();
+    if allowed == 0 {
+        return Err(FitError::NoTerms);
+    }
     let pts: Vec<_> = avar.points.iter().filter(|p| p.avar > 0.0).collect();
     if pts.is_empty() {
         return Err(FitError::NoVariance);
@@ -143,18 +200,24 @@ pub fn fit_drift_coefficients(avar: &AllanVariance) -> Result<NoiseFit, FitError
         .iter()
         .map(|p| edf(NoiseType::AngleRandomWalk, avar.samples, p.n))
         .collect();
-    let first = weighted_nnls(&pts, &first_edf);
-    let second_edf: Vec<f64> = pts
-        .iter()
-        .map(|p| edf(first.dominant(p.tau), avar.samples, p.n))
-        .collect();
-    let fit = weighted_nnls(&pts, &second_edf);
+    let measured: Vec<f64> = pts.iter().map(|p| p.avar).collect();
+    let mut fit = weighted_nnls(&pts, &first_edf, &measured, allowed);
+    for _ in 0..REWEIGHTINGS {
+        let edfs: Vec<f64> = pts
+            .iter()
+            .map(|p| fit.edf(avar.samples, p.n, p.tau))
+            .collect();
+        let model: Vec<f64> = pts.iter().map(|p| fit.avar(p.tau)).collect();
+        if model.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+            break;
+        }
+        fit = weighted_nnls(&pts, &edfs, &model, allowed);
+    }
     let dominant: Vec<NoiseType> = avar.points.iter().map(|p| fit.dominant(p.tau)).collect();
     let edfs = avar
         .points
         .iter()
-        .zip(&dominant)
-        .map(|(p, &d)| edf(d, avar.samples, p.n))
+        .map(|p| fit.edf(avar.samples, p.n, p.tau))
         .collect();
     Ok(NoiseFit {
         fit,
@@ -164,12 +227,19 @@ pub fn fit_drift_coefficients(avar: &AllanVariance) -> Result<NoiseFit, FitError
     })
 }
 
-fn weighted_nnls(pts: &[&super::allan::AllanPoint], edfs: &[f64]) -> DriftCoefficients {
+/// Weighted NNLS with row weights √(ν/2)/`reference` (the inverse standard error of each point when
+/// `reference` is its true variance), over the columns in the bit mask `allowed`.
+fn weighted_nnls(
+    pts: &[&super::allan::AllanPoint],
+    edfs: &[f64],
+    reference: &[f64],
+    allowed: u32,
+) -> DriftCoefficients {
     let rows = pts.len();
     let mut a = DMatrix::<f64>::zeros(rows, 5);
     let mut y = DVector::<f64>::zeros(rows);
-    for (i, (p, &nu)) in pts.iter().zip(edfs).enumerate() {
-        let w = (nu / 2.0).sqrt() / p.avar;
+    for (i, ((p, &nu), &r)) in pts.iter().zip(edfs).zip(reference).enumerate() {
+        let w = (nu / 2.0).sqrt() / r;
         for (j, f) in basis(p.tau).iter().enumerate() {
             a[(i, j)] = w * f;
         }
@@ -180,7 +250,7 @@ fn weighted_nnls(pts: &[&super::allan::AllanPoint], edfs: &[f64]) -> DriftCoeffi
         a.column_mut(j).unscale_mut(*s);
     }
     let mut best: Option<(f64, [f64; 5])> = None;
-    for support in 1u32..32 {
+    for support in (1u32..32).filter(|s| s & !allowed == 0) {
         let cols: Vec<usize> = (0..5).filter(|j| support & (1 << j) != 0).collect();
         if cols.len() > rows {
             continue;
