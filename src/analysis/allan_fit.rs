@@ -33,7 +33,7 @@ use std::fmt;
 use nalgebra::{DMatrix, DVector};
 
 use super::allan::AllanVariance;
-use super::confidence::{NoiseType, edf};
+use super::confidence::{BadConfidence, NoiseType, edf, variance_interval};
 
 /// The five random drift coefficients, in SI.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -144,6 +144,49 @@ pub struct NoiseFit {
     pub dominant: Vec<NoiseType>,
     /// The EDF used for each point.
     pub edf: Vec<f64>,
+}
+
+impl NoiseFit {
+    /// The confidence interval (SI, level `confidence`) of the fitted coefficient of `term`, read at
+    /// the cluster time that determines it best: at each point, the coefficient's share s of the
+    /// fitted σ²(τ) gives its square a relative standard error √(2/ν)/s (ν the point's EDF), and the
+    /// point with the smallest one is used. There, the χ² interval of σ²(τ) with ν degrees of
+    /// freedom (12.11.4.1.2 b)), less the other terms' fitted variance, divided by the term's basis
+    /// function, bounds the square of the coefficient (floored at zero). `None` when the term was
+    /// fitted as zero.
+    pub fn interval(
+        &self,
+        avar: &AllanVariance,
+        term: NoiseType,
+        confidence: f64,
+    ) -> Result<Option<(f64, f64)>, BadConfidence> {
+        let Some(j) = TERMS.iter().position(|t| *t == term) else {
+            return Ok(None);
+        };
+        let c = self.fit.squares();
+        if c[j] <= 0.0 {
+            return Ok(None);
+        }
+        let best = avar
+            .points
+            .iter()
+            .zip(&self.edf)
+            .map(|(p, &nu)| {
+                let f = basis(p.tau);
+                let model = self.fit.avar(p.tau);
+                let share = c[j] * f[j] / model;
+                ((2.0 / nu).sqrt() / share, p.tau, nu, model, f[j])
+            })
+            .filter(|b| b.0.is_finite())
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let Some((_, _, nu, model, f)) = best else {
+            return Ok(None);
+        };
+        let (lo, hi) = variance_interval(model, nu, confidence)?;
+        let others = model - c[j] * f;
+        let bound = |v: f64| ((v - others) / f).max(0.0).sqrt();
+        Ok(Some((bound(lo), bound(hi))))
+    }
 }
 
 /// Why the coefficients could not be fitted.

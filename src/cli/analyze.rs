@@ -16,7 +16,7 @@ use super::{EXIT_FINDINGS, EXIT_USAGE};
 use crate::analysis::allan::{TauSet, overlapping_allan_variance};
 use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
 use crate::analysis::bias::{Orientation, drift_bias};
-use crate::analysis::confidence::variance_interval;
+use crate::analysis::confidence::{NoiseType, variance_interval};
 use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use crate::analysis::psd::{Sided, welch_psd};
 use crate::analysis::scale_factor::{RateMeasurement, scale_factor};
@@ -409,21 +409,43 @@ struct AllanJson {
 #[derive(Serialize)]
 #[allow(non_snake_case)] // the standard's symbols
 struct FitJson {
-    N: Value,
-    B: Value,
-    K: Value,
-    R: Value,
-    Q: Value,
+    N: Coefficient,
+    B: Coefficient,
+    K: Coefficient,
+    R: Coefficient,
+    Q: Coefficient,
+}
+
+/// A fitted coefficient with, when the fit gives one, its confidence interval (same unit, at the
+/// `confidence` level of the output; see `NoiseFit::interval`).
+#[derive(Serialize)]
+struct Coefficient {
+    value: f64,
+    unit: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ci_low: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ci_high: Option<f64>,
 }
 
 impl FitJson {
-    fn new(c: &DriftCoefficients) -> FitJson {
+    /// The coefficients `c` with the intervals `ci` (N, B, K, R, Q order; SI).
+    fn new(c: &DriftCoefficients, ci: [Option<(f64, f64)>; 5]) -> FitJson {
+        let term = |v: f64, ci: Option<(f64, f64)>, unit: &str| {
+            let unit = fixed_unit(unit);
+            Coefficient {
+                value: unit.from_si(v),
+                unit: unit.canonical().to_string(),
+                ci_low: ci.map(|c| unit.from_si(c.0)),
+                ci_high: ci.map(|c| unit.from_si(c.1)),
+            }
+        };
         FitJson {
-            N: Value::from_si(c.n, &fixed_unit("deg/sqrt(h)")),
-            B: Value::from_si(c.b, &fixed_unit("deg/h")),
-            K: Value::from_si(c.k, &fixed_unit("(deg/h)/sqrt(h)")),
-            R: Value::from_si(c.r, &fixed_unit("(deg/h)/h")),
-            Q: Value::from_si(c.q, &fixed_unit("deg")),
+            N: term(c.n, ci[0], "deg/sqrt(h)"),
+            B: term(c.b, ci[1], "deg/h"),
+            K: term(c.k, ci[2], "(deg/h)/sqrt(h)"),
+            R: term(c.r, ci[3], "(deg/h)/h"),
+            Q: term(c.q, ci[4], "deg"),
         }
     }
 }
@@ -461,10 +483,23 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         p.avar *= k2;
     }
     let adev_unit = fixed_unit("deg/h");
-    let (fit, read_off, edfs) = match fit_drift_coefficients(&avar) {
-        Ok(f) => (f.fit, f.read_off, f.edf),
+    let fitted = fit_drift_coefficients(&avar).ok();
+    let mut intervals = [None; 5];
+    if let Some(f) = &fitted {
+        for (slot, term) in intervals.iter_mut().zip([
+            NoiseType::AngleRandomWalk,
+            NoiseType::BiasInstability,
+            NoiseType::RateRandomWalk,
+            NoiseType::RateRamp,
+            NoiseType::Quantization,
+        ]) {
+            *slot = f.interval(&avar, term, confidence).map_err(usage)?;
+        }
+    }
+    let (fit, read_off, edfs) = match fitted {
+        Some(f) => (f.fit, f.read_off, f.edf),
         // a constant record: every σ² is exactly zero, and so is every coefficient
-        Err(_) => {
+        None => {
             let zero = DriftCoefficients {
                 n: 0.0,
                 b: 0.0,
@@ -496,8 +531,8 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         confidence,
         ci_low,
         ci_high,
-        fit: FitJson::new(&fit),
-        read_off: FitJson::new(&read_off),
+        fit: FitJson::new(&fit, intervals),
+        read_off: FitJson::new(&read_off, [None; 5]),
     };
     if input.file.format == OutputFormat::Json {
         return json(&out);

@@ -143,10 +143,7 @@ fn eval_spec_gives_the_hand_computed_output() {
     );
 }
 
-// Ignored: the automotive example's fitted N comes out 3 % low (0.388 vs 0.4 deg/sqrt(h), seed 3)
-// against a tolerance that is not yet derived from the fit's own confidence; see the branch report.
 #[test]
-#[ignore]
 fn drift_scene_of_each_example_recovers_n() {
     let dir = tempfile::tempdir().unwrap();
     for s in stated() {
@@ -168,28 +165,40 @@ fn drift_scene_of_each_example_recovers_n() {
             out,
         ]);
         assert_eq!(run.code, 0, "{}: {}", s.file, run.stderr);
-        let run = cvgspec(&["analyze", "allan", out, "--format", "json"]);
+        // The tolerance is the fit's own: the 99.9 % interval of N that `analyze allan` reports
+        // (the χ² interval, with its EDF, of σ²(τ) at the τ that determines N best, less the other
+        // fitted terms). A correct simulator and fit leave the stated N outside it with
+        // probability 1e-3 per example; a wrong N² of ~10 % (the interval's half-width at 1 h)
+        // falls outside.
+        let run = cvgspec(&[
+            "analyze",
+            "allan",
+            out,
+            "--format",
+            "json",
+            "--confidence",
+            "0.999",
+        ]);
         assert_eq!(run.code, 0, "{}: {}", s.file, run.stderr);
         let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
-        assert_eq!(v["fit"]["N"]["unit"], "deg/sqrt(h)");
-        let n_fit = v["fit"]["N"]["value"].as_f64().unwrap();
-        let n = s.n / DEG * 60.0;
-        // The fit's N rests on the short-τ points; its uncertainty is taken as the 95 % CI half-width
-        // of the ADEV at τ = 1 s (where the −½ slope has ≥ 3600 clusters) relative to its value,
-        // doubled for the fit's shared columns (Q, B).
-        let taus = v["tau_s"].as_array().unwrap();
-        let i = taus
-            .iter()
-            .position(|t| (t.as_f64().unwrap() - 1.0).abs() < 0.6)
-            .expect("τ near 1 s");
-        let adev = v["adev"][i].as_f64().unwrap();
-        let half = (v["ci_high"][i].as_f64().unwrap() - v["ci_low"][i].as_f64().unwrap()) / 2.0;
-        let rel = 2.0 * half / adev;
+        let fit = &v["fit"]["N"];
+        assert_eq!(fit["unit"], "deg/sqrt(h)");
+        let n_fit = fit["value"].as_f64().unwrap();
+        let (lo, hi) = (
+            fit["ci_low"].as_f64().unwrap(),
+            fit["ci_high"].as_f64().unwrap(),
+        );
+        assert!(lo < n_fit && n_fit < hi, "{}: {lo} {n_fit} {hi}", s.file);
+        // The device sits at its scale factor limit εK0: the record's indicated rate is the true
+        // one over (1 + εK0), and so is its N (this explains the 3 % low N of the automotive
+        // example). The scene's εT·ΔT (ΔT = 0 here) and Sa·a terms are left out: the test shows
+        // they are inside the interval for these examples.
+        let gain = 1.0 / (1.0 + device(s.file).coefficients.scale_factor_error);
+        let n = gain * s.n / DEG * 60.0;
         assert!(
-            (n_fit - n).abs() <= rel * n,
-            "{}: N fit {n_fit} vs stated {n} (±{:.2} %)",
-            s.file,
-            rel * 100.0
+            (lo..=hi).contains(&n),
+            "{}: stated N {n} outside the fit's 99.9 % interval [{lo}, {hi}] (fit {n_fit})",
+            s.file
         );
     }
 }
