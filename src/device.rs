@@ -126,6 +126,12 @@ fn stated(spec: &Spec, clause: &str, blank: &str) -> Option<Stated> {
     if !spec.includes(clause) {
         return None;
     }
+    stated_anyway(spec, clause, blank)
+}
+
+/// A blank's stated value whether or not its clause is selected for a test class: a scene asked for
+/// by name takes its procedure's stated parameters.
+fn stated_anyway(spec: &Spec, clause: &str, blank: &str) -> Option<Stated> {
     spec.values_of(clause, blank).find_map(|f| match &f.value {
         BlankValue::Quantity(q) => Some(Stated {
             si: q.si_difference(),
@@ -575,8 +581,11 @@ impl SceneParameters {
             .values_of("12.11.3.3.2", "ramp end temperature")
             .find_map(|f| f.value.as_quantity())
             .map(|q| q.si() - 273.15);
-        let rate = stated(spec, "12.11.3.3.2", "ramp rate");
-        let dwell = stated(spec, "12.11.3.3.2", "stabilization time");
+        // The ramp's parameters are taken as stated even when 12.11.3.3.2 is not selected for a
+        // test class (the examples state them under sensitivities without classing the ramp):
+        // `--scene temperature` asks for this procedure by name.
+        let rate = stated_anyway(spec, "12.11.3.3.2", "ramp rate");
+        let dwell = stated_anyway(spec, "12.11.3.3.2", "stabilization time");
         if let (Some(start), Some(end), Some(rate), Some(dwell)) = (start, end, rate, dwell) {
             p.start_temperature_c = Some(start);
             p.legs = Some(vec![

@@ -281,3 +281,52 @@ fn a_simulated_record_reads_back_through_analyze() {
     let n = v["fit"]["N"]["value"].as_f64().unwrap();
     assert!((n / 0.15 - 1.0).abs() < 0.02, "N = {n}");
 }
+
+/// `--scene temperature` from a specification takes the 12.11.3.3.2 ramp as stated: the automotive
+/// example stabilizes 30 min at −40 °C, then ramps to 85 °C at 2 °C/min (62.5 min).
+#[test]
+fn temperature_scene_takes_the_stated_ramp() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.csv");
+    let run = cvgspec(&[
+        "simulate",
+        "--spec",
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/examples/automotive-open-loop-analog.yaml"
+        ),
+        "--scene",
+        "temperature",
+        "--sample-rate",
+        "1",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (t, temp) = (col("time_s"), col("temperature_c"));
+    let rows: Vec<(f64, f64)> = lines
+        .map(|l| {
+            let v: Vec<&str> = l.split(',').collect();
+            (v[t].parse().unwrap(), v[temp].parse().unwrap())
+        })
+        .collect();
+    // (30 + 62.5) min at 1 Hz
+    assert_eq!(rows.len(), 5550);
+    for &(time, c) in &rows {
+        // dwell, then 2 °C/min = 1/30 °C/s; values as printed, so compare to 1e-9 °C
+        let expected = if time <= 1800.0 {
+            -40.0
+        } else {
+            -40.0 + (time - 1800.0) / 30.0
+        };
+        assert!((c - expected).abs() < 1e-9, "t = {time}: {c} vs {expected}");
+    }
+}
