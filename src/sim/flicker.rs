@@ -5,8 +5,10 @@
 //! B² filtered by `(1 − z⁻¹)^(−α/2)` with α = 1, whose impulse response is `h0 = 1`,
 //! `hk = h(k−1)·(k − 1/2)/k`. Its two-sided PSD is `B²·Δt/|2·sin(πfΔt)|`, which tends to
 //! `B²/(2πf)` — the bias instability PSD of IEEE Std 952 Annex C — at low frequency, with one
-//! deviate per sample. A sum of first-order Markov processes would need one deviate per pole per
-//! sample (several per decade of τ for a flat plateau), and its plateau ripples.
+//! deviate per sample. It is the generator to use where the 1/f spectrum itself matters (PSD work)
+//! or below m = 16; the simulator's default is the cheaper multirate Markov sum of
+//! [`super::markov_flicker`], whose plateau is flatter over the analysable τ but whose spectrum is
+//! a sum of Lorentzians.
 //!
 //! The filter is truncated to `L` taps and run as a stationary FIR filter (its first output already
 //! has `L − 1` past inputs, drawn before the record starts), by overlap-save FFT convolution in

@@ -1,10 +1,10 @@
 //! B, bias instability as a weighted sum of first-order Markov processes, updated multirate.
 //!
-//! Why: a flicker (1/f) rate PSD is a continuous superposition of Lorentzians; one Markov process
-//! per octave of correlation time, with weights chosen so the sum's Allan deviation is 0.664·B over
-//! the τ range the record can analyse, gives the plateau at a cost independent of the record length
-//! (J. A. Barnes and D. W. Allan, "A statistical model of flicker noise", Proc. IEEE 54(2), 1966;
-//! the sum-of-Markov form is IEEE Std 952 Annex C's own picture of bias instability).
+//! Why: a flicker (1/f) rate PSD is a superposition of Lorentzians whose correlation times are
+//! spread uniformly in log τ (A. van der Ziel, "On the noise spectra of semi-conductor noise and of
+//! flicker effect", Physica 16, 1950); one Markov process per octave of correlation time, with
+//! weights chosen so the sum's Allan deviation is 0.664·B over the τ range the record can analyse,
+//! gives the plateau at a cost independent of the record length.
 //!
 //! Layout, in samples (the design is scale free: B only scales it):
 //! - pole p is updated every `H(p) = 2^(p+1)` samples ([`FIRST_HOLD`] = 2) with the exact
