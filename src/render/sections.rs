@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use serde::Serialize;
 
 use crate::spec::{BlankValue, EmptyBlank, Filled, Spec};
-use crate::standard::{Clause, ClauseRole, catalog, parent_id};
+use crate::standard::{Blank, Clause, ClauseRole, catalog, parent_id};
 
 /// The document's identification (the project blanks `document.*` and clause 9's blanks).
 #[derive(Clone, Debug, Serialize)]
@@ -202,6 +202,17 @@ impl<'a> Stated<'a> {
     }
 }
 
+/// The test method a blank of a shared clause-12 outline belongs to (" (6.6.17.1 Temperature)"),
+/// empty where the clause serves one method.
+fn test_suffix(c: &Clause, blank: &Blank) -> String {
+    if c.part != crate::standard::Part::II {
+        return String::new();
+    }
+    super::test_procedure::serving_test(c, blank)
+        .map(|t| format!(" ({} {})", t.id, t.title))
+        .unwrap_or_default()
+}
+
 /// The sections of one part of the standard, in catalog order: the clauses `shown` selects and
 /// every clause enclosing one of them. A clause inside a not-applicable clause is left out; the
 /// not-applicable clause itself is shown with the writer's reason.
@@ -232,7 +243,12 @@ pub fn sections(
         if applicable {
             for f in stated.filled(&c.id) {
                 values.push(Item {
-                    name: format!("{}{}", f.blank.name, item_suffix(&f.blank.path, &f.path)),
+                    name: format!(
+                        "{}{}{}",
+                        f.blank.name,
+                        item_suffix(&f.blank.path, &f.path),
+                        test_suffix(c, f.blank)
+                    ),
                     value: value_text(&f.value),
                     filled: true,
                     computed: false,
@@ -241,7 +257,12 @@ pub fn sections(
             for e in stated.empty(&c.id) {
                 draft.0 += 1;
                 values.push(Item {
-                    name: format!("{}{}", e.blank.name, item_suffix(&e.blank.path, &e.path)),
+                    name: format!(
+                        "{}{}{}",
+                        e.blank.name,
+                        item_suffix(&e.blank.path, &e.path),
+                        test_suffix(c, e.blank)
+                    ),
                     value: format!("[to be filled: {}, clause {}]", e.blank.name, c.id),
                     filled: false,
                     computed: false,

@@ -9,7 +9,7 @@ use serde::Serialize;
 use super::sections::{self, DocumentInfo, Item, Placeholders, Section, Stated};
 use super::specification::TestRow;
 use crate::spec::{Spec, is_computed};
-use crate::standard::{Clause, Part, catalog, parent_id};
+use crate::standard::{Blank, Clause, Part, catalog, parent_id};
 use crate::trace::{Status, TraceEntry};
 
 /// Everything `test-procedure.md.j2` prints.
@@ -61,19 +61,85 @@ fn owners(id: &str) -> Vec<&'static Clause> {
     Vec::new()
 }
 
-/// The verified requirements, in matrix order, of the included test methods a clause serves.
-pub fn references(spec: &Spec, trace: &[TraceEntry], clause: &str) -> Vec<String> {
-    let owners: Vec<&str> = owners(clause)
+/// The test method a blank of a clause-12 clause belongs to when the data repeats the blank under
+/// the node of each method the clause serves (the 12.17 outline, under every
+/// `tests.environment.<environment>`): the serving method whose node path is the longest prefix of
+/// the blank's path. None when the blank has one copy, which then serves every method of the clause.
+pub fn serving_test(clause: &Clause, blank: &Blank) -> Option<&'static Clause> {
+    if clause
+        .blanks
+        .iter()
+        .filter(|b| b.name == blank.name)
+        .count()
+        < 2
+    {
+        return None;
+    }
+    owners(&clause.id)
         .into_iter()
+        .filter(|t| {
+            t.path
+                .as_deref()
+                .and_then(|p| blank.path.strip_prefix(p))
+                .is_some_and(|rest| rest.starts_with('.'))
+        })
+        .max_by_key(|t| t.path.as_deref().map_or(0, str::len))
+}
+
+/// The verified requirements, in matrix order, of the given test methods (those the document
+/// includes).
+fn verified_by(spec: &Spec, trace: &[TraceEntry], tests: &[&Clause]) -> Vec<String> {
+    let included: Vec<&str> = tests
+        .iter()
         .filter(|t| spec.includes(&t.id))
         .map(|t| t.id.as_str())
         .collect();
     trace
         .iter()
         .filter(|e| e.status == Status::Verified)
-        .filter(|e| e.tests.iter().any(|t| owners.contains(&t.as_str())))
+        .filter(|e| e.tests.iter().any(|t| included.contains(&t.as_str())))
         .map(|e| e.requirement.clone())
         .collect()
+}
+
+/// The verified requirements, in matrix order, of the included test methods a clause serves.
+pub fn references(spec: &Spec, trace: &[TraceEntry], clause: &str) -> Vec<String> {
+    verified_by(spec, trace, &owners(clause))
+}
+
+/// The computed "requirements of clause ___" items of a clause-12 clause: one per computed blank,
+/// listing what the trace says the test method of that blank verifies. A blank held by one method
+/// of several (the 12.17 outline) names that method and lists only its requirements, and is left
+/// out when the document does not include the method.
+fn computed_items(spec: &Spec, trace: &[TraceEntry], c: &Clause) -> Vec<Item> {
+    let mut shared: Option<Vec<String>> = None;
+    let mut items = Vec::new();
+    for b in c.blanks.iter().filter(|b| is_computed(c, b)) {
+        let (name, refs) = match serving_test(c, b) {
+            Some(t) if !spec.includes(&t.id) => continue,
+            Some(t) => (
+                format!("{} ({} {})", b.name, t.id, t.title),
+                verified_by(spec, trace, &[t]),
+            ),
+            None => (
+                b.name.clone(),
+                shared
+                    .get_or_insert_with(|| references(spec, trace, &c.id))
+                    .clone(),
+            ),
+        };
+        items.push(Item {
+            name,
+            value: if refs.is_empty() {
+                "no stated requirement".to_owned()
+            } else {
+                clause_list(&refs)
+            },
+            filled: !refs.is_empty(),
+            computed: true,
+        });
+    }
+    items
 }
 
 /// "clause 5.3.1" or "clauses 5.3.1, 5.3.2".
@@ -103,25 +169,7 @@ pub fn context(
                     || stated.states(c)
                     || (c.id.starts_with("12.") && included(c)))
         },
-        |c| {
-            let mut computed = c.blanks.iter().filter(|b| is_computed(c, b)).peekable();
-            if computed.peek().is_none() {
-                return Vec::new();
-            }
-            let refs = references(spec, trace, &c.id);
-            computed
-                .map(|b| Item {
-                    name: b.name.clone(),
-                    value: if refs.is_empty() {
-                        "no stated requirement".to_owned()
-                    } else {
-                        clause_list(&refs)
-                    },
-                    filled: !refs.is_empty(),
-                    computed: true,
-                })
-                .collect()
-        },
+        |c| computed_items(spec, trace, c),
         draft,
     );
     let added_tests = spec

@@ -251,6 +251,17 @@ fn references_follow_trace(spec: &str, out: &Path) {
             node.clause.id
         );
     }
+    let verified = |tests: &[&str]| -> Vec<&str> {
+        report
+            .trace
+            .iter()
+            .filter(|e| e.status == cvgspec::trace::Status::Verified)
+            .filter(|e| e.tests.iter().any(|t| tests.contains(&t.as_str())))
+            .map(|e| e.requirement.as_str())
+            .collect()
+    };
+    // Per included test method: the requirements the results lines that speak for it list.
+    let mut listed: BTreeMap<String, Vec<String>> = BTreeMap::new();
     for c in cat.clauses.iter().filter(|c| {
         c.blanks.iter().any(|b| cvgspec::spec::is_computed(c, b)) && sections.contains_key(&c.id)
     }) {
@@ -258,17 +269,50 @@ fn references_follow_trace(spec: &str, out: &Path) {
             .into_iter()
             .filter(|t| s.includes(t))
             .collect();
-        let expected: Vec<&str> = report
-            .trace
+        // A clause whose results blank the data repeats under the node of each method it serves
+        // (the 12.17 outline) has one results line per included method, each naming it: the
+        // method whose node is the longest prefix of that copy's path.
+        let repeated: Vec<&Blank> = c
+            .blanks
             .iter()
-            .filter(|e| e.status == cvgspec::trace::Status::Verified)
-            .filter(|e| e.tests.iter().any(|t| included.contains(&t.as_str())))
-            .map(|e| e.requirement.as_str())
+            .filter(|b| cvgspec::spec::is_computed(c, b))
+            .filter(|b| c.blanks.iter().filter(|o| o.name == b.name).count() > 1)
             .collect();
+        let holders: Vec<&str> = {
+            repeated
+                .iter()
+                .filter_map(|b| {
+                    owners(&c.id)
+                        .into_iter()
+                        .filter(|t| {
+                            let node = cat.clause(t).unwrap().path.clone().unwrap_or_default();
+                            b.path.starts_with(&format!("{node}."))
+                        })
+                        .max_by_key(|t| cat.clause(t).unwrap().path.as_ref().map_or(0, String::len))
+                })
+                .filter(|t| s.includes(t))
+                .collect()
+        };
+        let mut named_lines: Vec<String> = Vec::new();
         for line in sections[&c.id]
             .lines()
             .filter(|l| l.contains("requirements of clause"))
         {
+            // A line of a shared outline (12.17) names its test method: "requirement met
+            // (6.6.17.1 Temperature): …"; it lists what that method verifies, the others what
+            // every method the clause serves verifies.
+            let head = line.split(':').next().unwrap();
+            let named = head
+                .split_once(" (6.6.")
+                .map(|(_, t)| format!("6.6.{}", t.split(' ').next().unwrap()));
+            let tests: Vec<&str> = match &named {
+                Some(t) => {
+                    assert!(included.contains(&t.as_str()), "{}: {line}", c.id);
+                    named_lines.push(t.clone());
+                    vec![t.as_str()]
+                }
+                None => included.clone(),
+            };
             let refs = line
                 .split("requirements of clause")
                 .nth(1)
@@ -281,8 +325,48 @@ fn references_follow_trace(spec: &str, out: &Path) {
                 .split(", ")
                 .map(|r| r.trim_end_matches(')').replace(' ', "."))
                 .collect();
-            assert_eq!(got, expected, "{}: {line}", c.id);
+            assert_eq!(got, verified(&tests), "{}: {line}", c.id);
+            for t in &tests {
+                listed
+                    .entry((*t).to_owned())
+                    .or_default()
+                    .extend(got.iter().cloned());
+                // Each listed requirement is verified through the procedure that carries the test
+                // out (the Annex C row's procedures, or those of a trace link).
+                let procedure = &cat.clause(t).unwrap().procedure;
+                for r in &got {
+                    let e = report.trace.iter().find(|e| &e.requirement == r).unwrap();
+                    assert!(
+                        e.procedures.iter().any(|p| Some(p) == procedure.as_ref()),
+                        "{r} verified through {procedure:?} ({t})"
+                    );
+                }
+            }
             references += 1;
+        }
+        if !holders.is_empty() {
+            assert_eq!(
+                named_lines, holders,
+                "{}: one line per included method",
+                c.id
+            );
+        }
+    }
+    // Completeness: every requirement the trace verifies by an included test method appears in
+    // the results of that method's procedure, wherever the procedure has a results reference.
+    for e in report
+        .trace
+        .iter()
+        .filter(|e| e.status == cvgspec::trace::Status::Verified)
+    {
+        for t in &e.tests {
+            if let Some(l) = listed.get(t) {
+                assert!(
+                    l.contains(&e.requirement),
+                    "{} verified by {t} is listed in its results",
+                    e.requirement
+                );
+            }
         }
     }
     assert!(
