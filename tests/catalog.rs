@@ -726,3 +726,32 @@ fn bad_arguments_exit_2() {
     let (code, _) = run(&["catalog", "--format", "xml"]);
     assert_eq!(code, 2);
 }
+
+/// Every sentence of the catalog (Part I only) names each blank of its clause exactly once, so a
+/// rendered requirement shows every value the writer filled and none twice.
+#[test]
+fn every_sentence_names_each_blank_of_its_clause_once() {
+    use cvgspec::standard::SentencePart;
+    fn count(parts: &[SentencePart], counts: &mut Vec<usize>) {
+        for p in parts {
+            match p {
+                SentencePart::Blank(i) => counts[*i] += 1,
+                SentencePart::Optional(g) => count(g, counts),
+                SentencePart::Text(_) => {}
+            }
+        }
+    }
+    let cat = catalog();
+    let mut with = 0;
+    for c in &cat.clauses {
+        let Some(s) = &c.sentence else { continue };
+        assert_eq!(c.part, Part::I, "{}", c.id);
+        let mut counts = vec![0; c.blanks.len()];
+        count(&s.parts, &mut counts);
+        for (b, n) in c.blanks.iter().zip(&counts) {
+            assert_eq!(*n, 1, "{}: blank \"{}\" named {n} times", c.id, b.name);
+        }
+        with += 1;
+    }
+    assert!(with >= 70, "sentences of {with} clauses");
+}

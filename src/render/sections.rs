@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use serde::Serialize;
 
 use crate::spec::{BlankValue, EmptyBlank, Filled, Spec};
-use crate::standard::{Blank, Clause, ClauseRole, catalog, parent_id};
+use crate::standard::{Blank, Clause, ClauseRole, Sentence, SentencePart, catalog, parent_id};
 
 /// The document's identification (the project blanks `document.*` and clause 9's blanks).
 #[derive(Clone, Debug, Serialize)]
@@ -54,8 +54,21 @@ pub struct Section {
     pub applicable: bool,
     /// The writer's reason when not applicable (empty when none was given).
     pub reason: String,
-    /// The values of its blanks, filled or placeholders.
+    /// The values of its blanks, filled or placeholders (clauses without a sentence).
     pub values: Vec<Item>,
+    /// The requirement in this project's words with the values in place, one per list item.
+    pub sentences: Vec<Vec<Piece>>,
+    /// True when the sentences are items of a list the writer repeats (printed as a list).
+    pub list: bool,
+}
+
+/// A piece of a sentence.
+#[derive(Clone, Debug, Serialize)]
+pub struct Piece {
+    /// The words, the value as written, or the placeholder text.
+    pub text: String,
+    /// "text", "value" or "placeholder".
+    pub kind: &'static str,
 }
 
 /// One blank of a section.
@@ -240,7 +253,11 @@ pub fn sections(
             continue;
         }
         let mut values = Vec::new();
-        if applicable {
+        let mut sentences = Vec::new();
+        let list = c.blanks.iter().any(|b| b.path.split('.').any(|p| p == "0"));
+        if let (true, Some(sentence)) = (applicable, &c.sentence) {
+            sentences = fill_sentences(stated, c, sentence, draft);
+        } else if applicable {
             for f in stated.filled(&c.id) {
                 values.push(Item {
                     name: format!(
@@ -280,9 +297,103 @@ pub fn sections(
             applicable,
             reason,
             values,
+            sentences,
+            list,
         });
     }
     out
+}
+
+/// The values of one list item: the index of each blank in the clause and its piece.
+type ItemValues = Vec<(usize, Piece)>;
+
+/// The clause's sentence once per list item (once for a clause without lists), each blank replaced
+/// by its value as written or, for an empty blank, a placeholder naming the clause.
+fn fill_sentences(
+    stated: &Stated<'_>,
+    c: &Clause,
+    sentence: &Sentence,
+    draft: &mut Placeholders,
+) -> Vec<Vec<Piece>> {
+    // Each concrete path's list item ("item 2"), so the values of one item share a sentence.
+    let mut items: BTreeMap<String, ItemValues> = BTreeMap::new();
+    let index = |blank: &Blank| c.blanks.iter().position(|b| std::ptr::eq(b, blank));
+    for f in stated.filled(&c.id) {
+        if let Some(i) = index(f.blank) {
+            items
+                .entry(item_suffix(&f.blank.path, &f.path))
+                .or_default()
+                .push((
+                    i,
+                    Piece {
+                        text: value_text(&f.value),
+                        kind: "value",
+                    },
+                ));
+        }
+    }
+    for e in stated.empty(&c.id) {
+        if let Some(i) = index(e.blank) {
+            draft.0 += 1;
+            items
+                .entry(item_suffix(&e.blank.path, &e.path))
+                .or_default()
+                .push((
+                    i,
+                    Piece {
+                        text: format!("[to be filled: {}, clause {}]", e.blank.name, c.id),
+                        kind: "placeholder",
+                    },
+                ));
+        }
+    }
+    let mut keyed: Vec<(Vec<usize>, ItemValues)> = items
+        .into_iter()
+        .map(|(k, v)| {
+            let order = k
+                .trim_start_matches(", item ")
+                .split('.')
+                .filter_map(|n| n.parse().ok())
+                .collect();
+            (order, v)
+        })
+        .collect();
+    // "item 10" after "item 9".
+    keyed.sort_by(|a, b| a.0.cmp(&b.0));
+    keyed
+        .into_iter()
+        .map(|(_, values)| {
+            let mut out = Vec::new();
+            write_parts(&sentence.parts, &values, &mut out);
+            out
+        })
+        .collect()
+}
+
+fn write_parts(parts: &[SentencePart], values: &[(usize, Piece)], out: &mut Vec<Piece>) {
+    for p in parts {
+        match p {
+            SentencePart::Text(t) => out.push(Piece {
+                text: t.clone(),
+                kind: "text",
+            }),
+            SentencePart::Blank(i) => match values.iter().find(|(j, _)| j == i) {
+                Some((_, v)) => out.push(v.clone()),
+                None => out.push(Piece {
+                    text: "(not stated)".to_owned(),
+                    kind: "text",
+                }),
+            },
+            SentencePart::Optional(group) => {
+                let any = group.iter().any(
+                    |g| matches!(g, SentencePart::Blank(i) if values.iter().any(|(j, _)| j == i)),
+                );
+                if any {
+                    write_parts(group, values, out);
+                }
+            }
+        }
+    }
 }
 
 #[cfg(test)]

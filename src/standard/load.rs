@@ -10,8 +10,8 @@ use serde::Deserialize;
 use crate::quantity::{Dimension, Unit, UnitError};
 
 use super::{
-    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, TestClass,
-    TraceLink, parent_id,
+    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, Sentence,
+    SentencePart, TestClass, TraceLink, parent_id,
 };
 
 /// Keys the specification loader handles on every clause node; no blank may use them.
@@ -141,6 +141,10 @@ struct RawClause {
     path: Option<String>,
     #[serde(default)]
     summary: Option<String>,
+    /// Part I: the requirement as a sentence, `{key}` naming a blank by its key (or path) and
+    /// `[ … ]` enclosing words dropped when none of their blanks is filled.
+    #[serde(default)]
+    sentence: Option<String>,
     #[serde(default)]
     procedure: Option<String>,
     /// Part II: the test methods whose nodes hold this clause's blanks ("6.6.17.*" = every
@@ -338,6 +342,54 @@ fn default_summary(
     })
 }
 
+/// Parses a clause's `sentence:`: `{key}` is the blank with that key (index into `keys`), `[ … ]`
+/// an optional part (not nested); every other character is text.
+fn parse_sentence(text: &str, keys: &[&str]) -> Result<Sentence, String> {
+    let mut outer: Vec<SentencePart> = Vec::new();
+    let mut optional: Option<Vec<SentencePart>> = None;
+    let mut words = String::new();
+    let mut chars = text.chars();
+    let flush = |words: &mut String, to: &mut Vec<SentencePart>| {
+        if !words.is_empty() {
+            to.push(SentencePart::Text(std::mem::take(words)));
+        }
+    };
+    while let Some(ch) = chars.next() {
+        let open = optional.is_some();
+        let to = optional.as_mut().unwrap_or(&mut outer);
+        match ch {
+            '{' => {
+                flush(&mut words, to);
+                let key: String = chars.by_ref().take_while(|&c| c != '}').collect();
+                let i = keys
+                    .iter()
+                    .position(|k| *k == key)
+                    .ok_or_else(|| format!("{{{key}}} names no blank of the clause"))?;
+                to.push(SentencePart::Blank(i));
+            }
+            '[' if !open => {
+                flush(&mut words, to);
+                optional = Some(Vec::new());
+            }
+            ']' if open => {
+                flush(&mut words, to);
+                let group = optional.take().unwrap_or_default();
+                if !group.iter().any(|p| matches!(p, SentencePart::Blank(_))) {
+                    return Err("an optional part [ … ] names no blank".into());
+                }
+                outer.push(SentencePart::Optional(group));
+            }
+            '[' | ']' | '}' => return Err(format!("unbalanced \"{ch}\"")),
+            c => words.push(c),
+        }
+    }
+    if optional.is_some() {
+        return Err("an optional part [ … ] is not closed".into());
+    }
+    flush(&mut words, &mut outer);
+    Ok(Sentence { parts: outer })
+}
+
 fn build(
     raw: Vec<RawClause>,
     rows: Vec<RawRow>,
@@ -504,6 +556,29 @@ fn build(
                 })?
             }
         };
+        let sentence = match &c.sentence {
+            Some(text) if part == Part::I && blanks.len() == c.blanks.len() => {
+                let keys: Vec<&str> = c
+                    .blanks
+                    .iter()
+                    .map(|b| b.key.as_deref().or(b.path.as_deref()).unwrap_or_default())
+                    .collect();
+                Some(
+                    parse_sentence(text, &keys).map_err(|reason| DataError::BadReference {
+                        id: c.id.clone(),
+                        reference: "sentence".into(),
+                        reason,
+                    })?,
+                )
+            }
+            Some(_) => {
+                return Err(DataError::PathSpec {
+                    id: c.id.clone(),
+                    reason: "a sentence is for Part I clauses".into(),
+                });
+            }
+            None => None,
+        };
         clauses.push(Clause {
             id: c.id.clone(),
             title: c.title.clone(),
@@ -513,6 +588,7 @@ fn build(
             blanks,
             procedure: c.procedure.clone(),
             summary,
+            sentence,
         });
     }
 
@@ -841,5 +917,63 @@ mod tests {
         )
         .expect_err("unknown field");
         assert!(matches!(err, DataError::Parse { .. }), "{err}");
+    }
+}
+
+#[cfg(test)]
+mod sentence_tests {
+    use super::*;
+
+    const LISTS: &str = "standard: S\nacceptance_tests: []\ntest_classes: []\nmodel_forms: []\n";
+
+    fn load_with(sentence: &str) -> Result<Catalog, DataError> {
+        let clauses = format!(
+            r#"clauses:
+  - {{id: "5", title: R, role: heading, path: requirements}}
+  - {{id: "5.1", title: A, role: requirement, key: a, summary: s, sentence: "{sentence}", blanks: [{{key: rate, name: rate, kind: value, units: [deg/s]}}, {{key: b.stat, name: stat, kind: statistic, choices: [maximum]}}]}}
+"#
+        );
+        from_sources(
+            &[("c.yaml", &clauses)],
+            ("a.yaml", "rows: []"),
+            ("l.yaml", LISTS),
+            ("n.yaml", "notes: []\n"),
+            ("t.yaml", "links: []"),
+        )
+    }
+
+    #[test]
+    fn a_sentence_names_blanks_by_key_with_optional_parts() {
+        let cat = load_with("At most {rate}[ ({b.stat})].").unwrap_or_else(|e| panic!("{e}"));
+        let s = cat.clause("5.1").and_then(|c| c.sentence.clone()).unwrap();
+        assert_eq!(
+            s.parts,
+            [
+                SentencePart::Text("At most ".into()),
+                SentencePart::Blank(0),
+                SentencePart::Optional(vec![
+                    SentencePart::Text(" (".into()),
+                    SentencePart::Blank(1),
+                    SentencePart::Text(")".into()),
+                ]),
+                SentencePart::Text(".".into()),
+            ]
+        );
+    }
+
+    #[test]
+    fn an_unknown_or_malformed_reference_is_a_load_error() {
+        for bad in [
+            "At most {speed}.",
+            "At most {rate} [of it.",
+            "At most {rate}] here.",
+            "At most {rate}[ always].",
+        ] {
+            let e = load_with(bad).expect_err(bad);
+            assert!(
+                matches!(&e, DataError::BadReference { id, reference, .. } if id == "5.1" && reference == "sentence"),
+                "{bad}: {e}"
+            );
+        }
     }
 }

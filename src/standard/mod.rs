@@ -171,6 +171,29 @@ pub struct Clause {
     pub procedure: Option<String>,
     /// One line, in this project's words, on what the writer states here.
     pub summary: String,
+    /// Part I: this project's sentence stating the requirement with its filled values (the data's
+    /// `sentence:`), checked against the clause's blanks when the catalog loads.
+    #[serde(skip)]
+    pub sentence: Option<Sentence>,
+}
+
+/// A clause's requirement as one sentence of this project's wording, with references to the
+/// clause's blanks where the writer's values go.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Sentence {
+    /// The parts in reading order.
+    pub parts: Vec<SentencePart>,
+}
+
+/// A part of a [`Sentence`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum SentencePart {
+    /// Words of the sentence.
+    Text(String),
+    /// The value of the clause's blank at this index of [`Clause::blanks`] (`{key}` in the data).
+    Blank(usize),
+    /// Text and blanks left out when none of its blanks has a value (`[ … ]` in the data).
+    Optional(Vec<SentencePart>),
 }
 
 /// One row of Annex C.

@@ -9,6 +9,7 @@ clauses:
     title: Purpose
     role: purpose
     summary: The system the gyro is a sensor in.
+    sentence: "The gyro is a sensor in the following system: {document.application}."
     blanks:
       - {path: document.application, name: "application", kind: choice, choices: [inertial-measurement-unit], open_choice: true}
 
@@ -19,26 +20,27 @@ clauses:
     role: document
     key: government
     summary: Government specifications the specification refers to (number, title, date, revision).
+    sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}."
     blanks: &document_list
       - {key: list.0.number, name: "identification number", kind: text}
       - {key: list.0.title, name: "title", kind: text}
       - {key: list.0.date, name: "date of issue", kind: text}
       - {key: list.0.revision, name: "revision letter", kind: text}
-  - {id: "4.1.2", title: "Industry/technical", role: document, key: industry, summary: "Industry and technical specifications referred to.", blanks: *document_list}
-  - {id: "4.1.3", title: "Company", role: document, key: company, summary: "Company specifications referred to.", blanks: *document_list}
+  - {id: "4.1.2", title: "Industry/technical", role: document, key: industry, summary: "Industry and technical specifications referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.1.3", title: "Company", role: document, key: company, summary: "Company specifications referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
   - {id: "4.2", title: "Standards", role: heading, key: standards}
-  - {id: "4.2.1", title: "Government", role: document, key: government, summary: "Government standards referred to (sampling, EMI, power quality, reliability, environmental test methods).", blanks: *document_list}
-  - {id: "4.2.2", title: "Industry/technical", role: document, key: industry, summary: "Industry standards referred to (terminology, ESD, EMC).", blanks: *document_list}
-  - {id: "4.2.3", title: "Company", role: document, key: company, summary: "Company standards referred to.", blanks: *document_list}
+  - {id: "4.2.1", title: "Government", role: document, key: government, summary: "Government standards referred to (sampling, EMI, power quality, reliability, environmental test methods).", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.2.2", title: "Industry/technical", role: document, key: industry, summary: "Industry standards referred to (terminology, ESD, EMC).", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.2.3", title: "Company", role: document, key: company, summary: "Company standards referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
   - {id: "4.3", title: "Drawings", role: heading, key: drawings}
-  - {id: "4.3.1", title: "Government", role: document, key: government, summary: "Government drawings referred to.", blanks: *document_list}
-  - {id: "4.3.2", title: "Industry/technical", role: document, key: industry, summary: "Industry drawings referred to.", blanks: *document_list}
-  - {id: "4.3.3", title: "Company", role: document, key: company, summary: "Company drawings referred to (outline, interface control).", blanks: *document_list}
+  - {id: "4.3.1", title: "Government", role: document, key: government, summary: "Government drawings referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.3.2", title: "Industry/technical", role: document, key: industry, summary: "Industry drawings referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.3.3", title: "Company", role: document, key: company, summary: "Company drawings referred to (outline, interface control).", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
   - {id: "4.4", title: "Bulletins", role: heading, key: bulletins}
-  - {id: "4.4.1", title: "Government", role: document, key: government, summary: "Government bulletins referred to.", blanks: *document_list}
-  - {id: "4.4.2", title: "Industry/technical", role: document, key: industry, summary: "Industry bulletins referred to.", blanks: *document_list}
-  - {id: "4.4.3", title: "Company", role: document, key: company, summary: "Company bulletins referred to.", blanks: *document_list}
-  - {id: "4.5", title: "Other publications", role: document, key: other, summary: "Any other publication the specification refers to.", blanks: *document_list}
+  - {id: "4.4.1", title: "Government", role: document, key: government, summary: "Government bulletins referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.4.2", title: "Industry/technical", role: document, key: industry, summary: "Industry bulletins referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.4.3", title: "Company", role: document, key: company, summary: "Company bulletins referred to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
+  - {id: "4.5", title: "Other publications", role: document, key: other, summary: "Any other publication the specification refers to.", sentence: "{list.0.number}, {list.0.title}, issued {list.0.date}, revision {list.0.revision}.", blanks: *document_list}
 
   - {id: "5", title: "Requirement", role: heading, path: requirements, summary: "The requirements the gyro shall meet."}
   - id: "5.1"
@@ -46,6 +48,7 @@ clauses:
     role: requirement
     path: gyro
     summary: The kind of resonant structure and the major components of the gyro.
+    sentence: "The gyro shall be built as follows: {resonator_structure}"
     blanks:
       - {key: resonator_structure, name: "resonant mode structure", kind: text}
   - {id: "5.2", title: "General requirements", role: heading, key: general}
@@ -58,6 +61,7 @@ clauses:
     role: requirement
     key: performance
     summary: Performance limits include manufacturing, test and environmental errors; exceptions are named here.
+    sentence: "The performance limits of 5.3 include every error of manufacture, test and environment, except those named in clause {exceptions_clause}."
     blanks:
       - {key: exceptions_clause, name: "clause listing environmental exceptions", kind: clause-reference}
   - id: "5.3.1"
@@ -65,6 +69,7 @@ clauses:
     role: requirement
     path: requirements.input_rate_limits
     summary: The largest positive and negative input rates the gyro measures to specification (one item per range).
+    sentence: "Input rates from {ranges.0.negative} to {ranges.0.positive} shall be measured to the requirements of this specification."
     blanks:
       - {key: ranges.0.positive, name: "positive limit", kind: value, units: [deg/s, rad/s]}
       - {key: ranges.0.negative, name: "negative limit", kind: value, units: [deg/s, rad/s]}
@@ -73,6 +78,7 @@ clauses:
     role: requirement
     path: requirements.scale_factor
     summary: Nominal scale factor and its tolerance, per input range if they differ.
+    sentence: "The scale factor shall be {ranges.0.nominal}."
     blanks:
       - {key: ranges.0.nominal, name: "scale factor", kind: tolerance, units: ["(deg/s)/V", "(deg/s)/Hz"], dimension_of: ["(deg/s)/V", "(deg/s)/Hz", "(deg/h)/LSB", "deg/LSB"], open_unit: true, tolerance_units: [ppm, "%"], open_tolerance_unit: true}
   - {id: "5.3.2.1", title: "Gyro scale factor errors", role: requirement, key: errors, summary: "Limits on the deviations of the scale factor from its nominal value."}
@@ -81,6 +87,7 @@ clauses:
     role: requirement
     key: linearity
     summary: Largest residual from a straight-line fit, relative to full scale and/or to output.
+    sentence: "The linearity error shall not exceed[ {of_full_scale} of full scale][ and {of_output} of output] ({statistic})."
     blanks:
       - {key: of_full_scale, name: "linearity error of full scale", kind: value, units: [ppm, "%"]}
       - {key: of_output, name: "linearity error of output", kind: value, units: [ppm, "%"]}
@@ -90,6 +97,7 @@ clauses:
     role: requirement
     key: asymmetry
     summary: Largest difference between the scale factors for positive and negative rates, relative to their mean magnitude.
+    sentence: "The scale factor asymmetry shall not exceed {limit}."
     blanks:
       - {key: limit, name: "asymmetry limit", kind: value, units: [ppm, "%"]}
   - id: "5.3.2.1.3"
@@ -97,6 +105,7 @@ clauses:
     role: requirement
     key: repeatability
     summary: Scale factor change between periods of operation under the same conditions.
+    sentence: "From one period of operation to the next under the same conditions, the scale factor shall repeat within {limit} ({statistic})."
     blanks:
       - {key: limit, name: "repeatability", kind: value, units: [ppm, "%"]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
@@ -105,6 +114,7 @@ clauses:
     role: requirement
     key: stability
     summary: Scale factor variation during a stated time of continuous operation.
+    sentence: "Over {period} of continuous operation, the scale factor shall stay within {limit} ({statistic})."
     blanks:
       - {key: limit, name: "stability", kind: value, units: [ppm, "%"]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
@@ -114,6 +124,7 @@ clauses:
     role: requirement
     key: hysteresis
     summary: Scale factor hysteresis over a temperature cycle and over an input-rate cycle.
+    sentence: "The scale factor hysteresis shall not exceed {temperature.limit} over a temperature cycle across {temperature.range}, nor {rate.limit} over an input rate cycle to {rate.input_range}."
     blanks:
       - {key: temperature.limit, name: "temperature hysteresis", kind: value, units: [ppm]}
       - {key: temperature.range, name: "temperature range", kind: range, units: [degC]}
@@ -126,6 +137,7 @@ clauses:
     role: requirement
     key: temperature
     summary: Largest scale factor change from its value at a reference temperature over a temperature range.
+    sentence: "Across {range}, the scale factor shall not differ by more than {limit} from its value at {reference_temperature}."
     blanks:
       - {key: limit, name: "scale factor change", kind: value, units: [ppm]}
       - {key: reference_temperature, name: "reference temperature", kind: value, units: [degC]}
@@ -135,6 +147,7 @@ clauses:
     role: requirement
     key: acceleration
     summary: Largest scale factor change under a constant acceleration along any axis.
+    sentence: "Under a constant acceleration of {acceleration} along any axis, the scale factor shall not change by more than {limit}."
     blanks:
       - {key: limit, name: "scale factor change", kind: value, units: [ppm]}
       - {key: acceleration, name: "acceleration", kind: value, units: [m/s^2]}
@@ -146,6 +159,7 @@ clauses:
     role: requirement
     key: systematic
     summary: Whether the drift limits apply uncompensated, compensated inside the gyro, or after external compensation.
+    sentence: "The drift rate limits of 5.3.3.1 apply with this compensation: {compensation}."
     blanks:
       - {key: compensation, name: "compensation", kind: choice, choices: [not-compensated, internal, external]}
   - id: "5.3.3.1.1"
@@ -153,6 +167,7 @@ clauses:
     role: requirement
     path: requirements.drift_rate.bias
     summary: Bias limit, with its long-term trend and its run-to-run repeatability.
+    sentence: "The bias shall stay within {sign} {limit}; its trend shall not exceed {trend.limit} over {trend.period}, and from run to run it shall repeat within {repeatability.limit} ({repeatability.statistic})."
     blanks:
       - {key: limit, name: "bias", kind: value, units: [deg/h, deg/s, rad/s]}
       - {key: sign, name: "sign of the bias limit", kind: choice, choices: [plus-minus], open_choice: true}
@@ -166,6 +181,7 @@ clauses:
     role: requirement
     key: acceleration
     summary: Largest drift rate change under a constant acceleration along any axis.
+    sentence: "Under a constant acceleration of {acceleration} along any axis, the drift rate shall not change by more than {limit}."
     blanks:
       - {key: limit, name: "drift rate change", kind: value, units: [deg/h], open_unit: true}
       - {key: acceleration, name: "acceleration", kind: value, units: [m/s^2]}
@@ -174,6 +190,7 @@ clauses:
     role: requirement
     key: temperature
     summary: Largest drift rate change per degree of temperature.
+    sentence: "The drift rate temperature sensitivity shall not exceed {limit}."
     blanks:
       - {key: limit, name: "temperature sensitivity", kind: value, units: ["(deg/h)/degC"], open_unit: true}
   - id: "5.3.3.1.2.c"
@@ -181,6 +198,7 @@ clauses:
     role: requirement
     key: temperature_gradient
     summary: Largest drift rate change per unit of temperature gradient in any axis.
+    sentence: "The drift rate sensitivity to a temperature gradient along any axis shall not exceed {limit}."
     blanks:
       - {key: limit, name: "temperature gradient sensitivity", kind: value, units: ["(deg/h)/(degC/m)"], open_unit: true}
   - id: "5.3.3.1.2.d"
@@ -188,6 +206,7 @@ clauses:
     role: requirement
     key: temperature_ramp
     summary: Largest drift rate change per unit rate of temperature change.
+    sentence: "The drift rate sensitivity to the rate of change of temperature shall not exceed {limit}."
     blanks:
       - {key: limit, name: "temperature ramp sensitivity", kind: value, units: ["(deg/h)/(degC/s)"], open_unit: true}
   - id: "5.3.3.1.2.e"
@@ -195,6 +214,7 @@ clauses:
     role: requirement
     key: temperature_hysteresis
     summary: Largest drift rate change after a thermal loop over a temperature range.
+    sentence: "After a thermal loop across {range}, the drift rate shall not have changed by more than {limit}."
     blanks:
       - {key: range, name: "temperature range", kind: range, units: [degC]}
       - {key: limit, name: "drift rate change", kind: value, units: [deg/h], open_unit: true}
@@ -203,18 +223,20 @@ clauses:
     role: requirement
     key: coning
     summary: Drift rate sensitivity to random vibration near any eigenfrequency (coning).
+    sentence: "The drift rate sensitivity to random vibration near any eigenfrequency (coning) shall not exceed {limit}."
     blanks: &vibration_sensitivity
       - {key: limit, name: "vibration sensitivity", kind: value, units: ["(deg/h)/((m/s^2)^2/Hz)", "(deg/h)/(g^2/Hz)"], open_unit: true}
-  - {id: "5.3.3.1.2.g", title: "Vibration induced electronics saturation (open loop mode)", role: requirement, key: difference_frequency, summary: "Drift rate sensitivity to random vibration near the difference between the eigenfrequencies (open loop).", blanks: *vibration_sensitivity}
-  - {id: "5.3.3.1.2.h", title: "Vibration sensitivity at drive frequency (open loop mode)", role: requirement, key: drive_frequency, summary: "Drift rate sensitivity to random vibration near the drive frequency (open loop).", blanks: *vibration_sensitivity}
-  - {id: "5.3.3.1.2.i", title: "Vibration sensitivity at pickoff frequency (open loop mode)", role: requirement, key: pickoff_frequency, summary: "Drift rate sensitivity to random vibration near the pickoff frequency (open loop).", blanks: *vibration_sensitivity}
-  - {id: "5.3.3.1.2.j", title: "Vibration sensitivity at eigenfrequencies", role: requirement, key: eigenfrequencies, summary: "Drift rate sensitivity to random vibration near a structural resonance.", blanks: *vibration_sensitivity}
-  - {id: "5.3.3.1.2.k", title: "Vibration sensitivity at operating frequency with cross axis input", role: requirement, key: cross_axis, summary: "Drift rate sensitivity to vibration near the pickoff frequency combined with a cross-axis rate.", blanks: *vibration_sensitivity}
+  - {id: "5.3.3.1.2.g", title: "Vibration induced electronics saturation (open loop mode)", role: requirement, key: difference_frequency, summary: "Drift rate sensitivity to random vibration near the difference between the eigenfrequencies (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the difference of the eigenfrequencies shall not exceed {limit}.", blanks: *vibration_sensitivity}
+  - {id: "5.3.3.1.2.h", title: "Vibration sensitivity at drive frequency (open loop mode)", role: requirement, key: drive_frequency, summary: "Drift rate sensitivity to random vibration near the drive frequency (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the drive frequency shall not exceed {limit}.", blanks: *vibration_sensitivity}
+  - {id: "5.3.3.1.2.i", title: "Vibration sensitivity at pickoff frequency (open loop mode)", role: requirement, key: pickoff_frequency, summary: "Drift rate sensitivity to random vibration near the pickoff frequency (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the pickoff frequency shall not exceed {limit}.", blanks: *vibration_sensitivity}
+  - {id: "5.3.3.1.2.j", title: "Vibration sensitivity at eigenfrequencies", role: requirement, key: eigenfrequencies, summary: "Drift rate sensitivity to random vibration near a structural resonance.", sentence: "The drift rate sensitivity to random vibration near a structural resonance shall not exceed {limit}.", blanks: *vibration_sensitivity}
+  - {id: "5.3.3.1.2.k", title: "Vibration sensitivity at operating frequency with cross axis input", role: requirement, key: cross_axis, summary: "Drift rate sensitivity to vibration near the pickoff frequency combined with a cross-axis rate.", sentence: "The drift rate sensitivity to vibration near the pickoff frequency combined with a cross-axis rate shall not exceed {limit}.", blanks: *vibration_sensitivity}
   - id: "5.3.3.1.2.l"
     title: Vibration sensitivity with pickoff asymmetry
     role: requirement
     key: pickoff_asymmetry
     summary: Noise added by broadband vibration through pickoff asymmetry (angle random walk open loop, angle white noise whole angle).
+    sentence: "Broadband vibration acting through pickoff asymmetry shall add[ no more than {open_loop.limit} of angle random walk over {open_loop.frequency_range} in open loop][, and no more than {whole_angle.limit} of angle white noise over {whole_angle.frequency_range} in whole-angle mode]."
     blanks:
       - {key: open_loop.limit, name: "angle random walk sensitivity (open loop)", kind: value, units: ["(deg/sqrt(h))/((m/s^2)/sqrt(Hz))", "(deg/sqrt(h))/(g/sqrt(Hz))"], open_unit: true}
       - {key: open_loop.frequency_range, name: "vibration frequency range (open loop)", kind: range, units: [Hz]}
@@ -222,16 +244,17 @@ clauses:
       - {key: whole_angle.frequency_range, name: "vibration frequency range (whole angle)", kind: range, units: [Hz]}
   - {id: "5.3.3.1.2.m", title: "Other sensitivities", role: requirement, key: other, summary: "Further drift rate sensitivities (input power frequency, voltage, ripple, current)."}
   - {id: "5.3.3.2", title: "Random drift rate, DR", role: requirement, path: requirements.drift_rate.random, summary: "Limits on the Allan-variance noise coefficients of the drift rate."}
-  - {id: "5.3.3.2.a", title: "Angle random walk coefficient, N", role: requirement, key: angle_random_walk, summary: "Largest angle random walk (rate white noise) coefficient.", blanks: [{key: limit, name: "N", kind: value, units: [deg/sqrt(h)]}]}
-  - {id: "5.3.3.2.b", title: "Bias instability coefficient, B", role: requirement, key: bias_instability, summary: "Largest bias instability coefficient.", blanks: [{key: limit, name: "B", kind: value, units: [deg/h]}]}
-  - {id: "5.3.3.2.c", title: "Rate random walk coefficient, K", role: requirement, key: rate_random_walk, summary: "Largest rate random walk coefficient.", blanks: [{key: limit, name: "K", kind: value, units: ["(deg/h)/sqrt(h)"]}]}
-  - {id: "5.3.3.2.d", title: "Ramp coefficient, R", role: requirement, key: ramp, summary: "Largest rate ramp coefficient.", blanks: [{key: limit, name: "R", kind: value, units: ["(deg/h)/h"]}]}
-  - {id: "5.3.3.2.e", title: "Quantization noise coefficient, Q", role: requirement, key: quantization, summary: "Largest quantization noise coefficient (digital outputs only).", blanks: [{key: limit, name: "Q", kind: value, units: [arcsec, urad]}]}
+  - {id: "5.3.3.2.a", title: "Angle random walk coefficient, N", role: requirement, key: angle_random_walk, summary: "Largest angle random walk (rate white noise) coefficient.", sentence: "The angle random walk coefficient N shall not exceed {limit}.", blanks: [{key: limit, name: "N", kind: value, units: [deg/sqrt(h)]}]}
+  - {id: "5.3.3.2.b", title: "Bias instability coefficient, B", role: requirement, key: bias_instability, summary: "Largest bias instability coefficient.", sentence: "The bias instability coefficient B shall not exceed {limit}.", blanks: [{key: limit, name: "B", kind: value, units: [deg/h]}]}
+  - {id: "5.3.3.2.c", title: "Rate random walk coefficient, K", role: requirement, key: rate_random_walk, summary: "Largest rate random walk coefficient.", sentence: "The rate random walk coefficient K shall not exceed {limit}.", blanks: [{key: limit, name: "K", kind: value, units: ["(deg/h)/sqrt(h)"]}]}
+  - {id: "5.3.3.2.d", title: "Ramp coefficient, R", role: requirement, key: ramp, summary: "Largest rate ramp coefficient.", sentence: "The rate ramp coefficient R shall not exceed {limit}.", blanks: [{key: limit, name: "R", kind: value, units: ["(deg/h)/h"]}]}
+  - {id: "5.3.3.2.e", title: "Quantization noise coefficient, Q", role: requirement, key: quantization, summary: "Largest quantization noise coefficient (digital outputs only).", sentence: "The quantization noise coefficient Q shall not exceed {limit}.", blanks: [{key: limit, name: "Q", kind: value, units: [arcsec, urad]}]}
   - id: "5.3.3.2.f"
     title: Markov noise
     role: requirement
     key: markov
     summary: Largest amplitude of correlated (Markov) noise and its correlation time.
+    sentence: "Correlated (Markov) drift noise shall have an amplitude coefficient qc of at most {amplitude}, with a time constant Tc of {time_constant}."
     blanks:
       - {key: amplitude, name: "amplitude coefficient qc", kind: value, units: ["(deg/h)/sqrt(h)"]}
       - {key: time_constant, name: "time constant Tc", kind: value, units: [h]}
@@ -242,6 +265,7 @@ clauses:
     role: requirement
     key: misalignment
     summary: Largest angle between the input axis and the input reference axis.
+    sentence: "The input axis shall lie within {limit} of the input reference axis."
     blanks:
       - {key: limit, name: "misalignment", kind: value, units: [arcsec, urad]}
   - id: "5.3.4.2"
@@ -249,6 +273,7 @@ clauses:
     role: requirement
     key: repeatability
     summary: Misalignment change between periods of operation or remountings.
+    sentence: "The input axis misalignment shall repeat within {limit} ({statistic})."
     blanks:
       - {key: limit, name: "misalignment repeatability", kind: value, units: [arcsec, urad]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
@@ -258,6 +283,7 @@ clauses:
     role: requirement
     path: requirements.operating_temperature
     summary: Controlled operating temperature of a temperature-controlled gyro.
+    sentence: "A temperature-controlled gyro shall operate at {value}."
     blanks:
       - {key: value, name: "operating temperature", kind: tolerance, units: [degC], tolerance_units: [degC]}
   - {id: "5.3.6", title: "Activation time", role: requirement, path: requirements.activation_time, summary: "How soon after power the output is usable and meets its performance."}
@@ -266,6 +292,7 @@ clauses:
     role: requirement
     key: turn_on
     summary: Time after power until the output is within a stated error of a known input rate.
+    sentence: "Within {time} of power being applied, the output shall be within {accuracy} of a known input rate of {input_rate}."
     blanks:
       - {key: accuracy, name: "output accuracy", kind: value, units: [deg/s, "%"], open_unit: true}
       - {key: input_rate, name: "input rate", kind: value, units: [deg/s]}
@@ -275,48 +302,52 @@ clauses:
     role: requirement
     key: warm_up
     summary: Longest time after power until the gyro meets its performance.
+    sentence: "No later than {time} after power is applied, the gyro shall meet its performance requirements."
     blanks:
       - {key: time, name: "warm-up time", kind: value, units: [s], open_unit: true}
   - {id: "5.3.7", title: "Angle storage", role: requirement, path: requirements.angle_storage, summary: "Angle held by the resonator dynamics in normal, over-range and power-interrupt operation."}
-  - {id: "5.3.7.1", title: "Normal operation", role: requirement, key: normal_operation, summary: "Largest angle stored in normal operation.", blanks: [{key: limit, name: "maximum stored angle", kind: value, units: [deg]}]}
-  - {id: "5.3.7.2", title: "Over-range operation", role: requirement, key: over_range, summary: "Least angle storage for an over-range rate pulse.", blanks: [{key: minimum, name: "minimum angle storage", kind: value, units: [deg]}]}
+  - {id: "5.3.7.1", title: "Normal operation", role: requirement, key: normal_operation, summary: "Largest angle stored in normal operation.", sentence: "In normal operation the stored angle shall not exceed {limit}.", blanks: [{key: limit, name: "maximum stored angle", kind: value, units: [deg]}]}
+  - {id: "5.3.7.2", title: "Over-range operation", role: requirement, key: over_range, summary: "Least angle storage for an over-range rate pulse.", sentence: "For an over-range rate pulse the gyro shall store at least {minimum} of angle.", blanks: [{key: minimum, name: "minimum angle storage", kind: value, units: [deg]}]}
   - id: "5.3.7.3"
     title: Across power interrupt
     role: requirement
     key: power_interrupt
     summary: Largest angle error caused by a power interruption of stated length.
+    sentence: "A power interruption of {interruption} shall cause an angle error of no more than {limit}."
     blanks:
       - {key: interruption, name: "interruption time", kind: value, units: [ms]}
       - {key: limit, name: "angle error", kind: value, units: [deg], open_unit: true}
-  - {id: "5.3.8", title: "Run-down time", role: requirement, path: requirements.run_down_time, summary: "Shortest time the resonator keeps vibrating after its drive is removed.", blanks: [{key: minimum, name: "run-down time", kind: value, units: [s]}]}
+  - {id: "5.3.8", title: "Run-down time", role: requirement, path: requirements.run_down_time, summary: "Shortest time the resonator keeps vibrating after its drive is removed.", sentence: "Once its drive is removed, the resonator shall keep vibrating for at least {minimum}.", blanks: [{key: minimum, name: "run-down time", kind: value, units: [s]}]}
   - {id: "5.3.9", title: "Output signal polarities", role: requirement, path: requirements.polarities, summary: "Sign conventions of the input axis and of the output signals."}
-  - {id: "5.3.9.1", title: "Input axis", role: requirement, key: input_axis, summary: "Drawing or figure that defines the positive input axis.", blanks: [{key: drawing, name: "drawing or figure", kind: drawing-reference}]}
-  - {id: "5.3.9.2", title: "Output signals", role: requirement, key: output_signals, summary: "Drawing or figure that defines the output signal polarity.", blanks: [{key: drawing, name: "drawing or figure", kind: drawing-reference}]}
+  - {id: "5.3.9.1", title: "Input axis", role: requirement, key: input_axis, summary: "Drawing or figure that defines the positive input axis.", sentence: "The positive direction of the input axis is defined in {drawing}.", blanks: [{key: drawing, name: "drawing or figure", kind: drawing-reference}]}
+  - {id: "5.3.9.2", title: "Output signals", role: requirement, key: output_signals, summary: "Drawing or figure that defines the output signal polarity.", sentence: "The polarity of the output signals is defined in {drawing}.", blanks: [{key: drawing, name: "drawing or figure", kind: drawing-reference}]}
   - {id: "5.3.10", title: "Mechanical isolation", role: requirement, path: requirements.mechanical_isolation, summary: "Isolation needed against vibration sensitivity and emitted vibration."}
-  - {id: "5.3.11", title: "Transfer function", role: requirement, path: requirements.transfer_function, summary: "Figure bounding the gain and phase of the rate response versus frequency.", blanks: [{key: figure, name: "limit figure", kind: drawing-reference}]}
+  - {id: "5.3.11", title: "Transfer function", role: requirement, path: requirements.transfer_function, summary: "Figure bounding the gain and phase of the rate response versus frequency.", sentence: "The gain and phase of the rate response shall stay within the bounds of {figure}.", blanks: [{key: figure, name: "limit figure", kind: drawing-reference}]}
   - {id: "5.3.12", title: "Reference constants", role: reference-constant, path: requirements.reference_constants, summary: "Nominal design constants listed for reference only."}
-  - {id: "5.3.12.1", title: "Drive frequency", role: reference-constant, key: drive_frequency, summary: "Nominal frequency of the driven mode.", blanks: [{key: nominal, name: "nominal drive frequency", kind: value, units: [Hz]}]}
-  - {id: "5.3.12.2", title: "Sense frequency", role: reference-constant, key: sense_frequency, summary: "Nominal frequency of the sense (pickoff) mode.", blanks: [{key: nominal, name: "nominal sense frequency", kind: value, units: [Hz]}]}
-  - {id: "5.3.12.3", title: "Other resonances", role: reference-constant, key: other_resonances, summary: "Nominal frequencies of other structural resonances.", blanks: [{key: list.0.frequency, name: "resonance frequency", kind: value, units: [Hz]}]}
-  - {id: "5.3.12.4", title: "Pickoff orientation", role: reference-constant, key: pickoff_orientation, summary: "Angle between the drive and pickoff axes.", blanks: [{key: angle, name: "drive-pickoff separation", kind: value, units: [deg]}]}
+  - {id: "5.3.12.1", title: "Drive frequency", role: reference-constant, key: drive_frequency, summary: "Nominal frequency of the driven mode.", sentence: "The nominal drive frequency is {nominal} (for reference; not verified by test).", blanks: [{key: nominal, name: "nominal drive frequency", kind: value, units: [Hz]}]}
+  - {id: "5.3.12.2", title: "Sense frequency", role: reference-constant, key: sense_frequency, summary: "Nominal frequency of the sense (pickoff) mode.", sentence: "The nominal sense frequency is {nominal} (for reference; not verified by test).", blanks: [{key: nominal, name: "nominal sense frequency", kind: value, units: [Hz]}]}
+  - {id: "5.3.12.3", title: "Other resonances", role: reference-constant, key: other_resonances, summary: "Nominal frequencies of other structural resonances.", sentence: "A structural resonance at {list.0.frequency} (nominal, for reference).", blanks: [{key: list.0.frequency, name: "resonance frequency", kind: value, units: [Hz]}]}
+  - {id: "5.3.12.4", title: "Pickoff orientation", role: reference-constant, key: pickoff_orientation, summary: "Angle between the drive and pickoff axes.", sentence: "The drive and pickoff axes are {angle} apart (nominal, for reference).", blanks: [{key: angle, name: "drive-pickoff separation", kind: value, units: [deg]}]}
 
   - {id: "5.4", title: "Mechanical requirements", role: requirement, path: requirements.mechanical, summary: "Mechanical characteristics of the gyro."}
   - {id: "5.4.1", title: "Exterior surface", role: requirement, key: exterior_surface, summary: "Surface finish, workmanship and processing."}
-  - {id: "5.4.2", title: "Outline and mounting dimensions", role: requirement, key: outline, summary: "Drawing or figure with the outline, mounting dimensions and mounting surface accuracy.", blanks: [{key: drawing, name: "drawing or figure", kind: drawing-reference}]}
+  - {id: "5.4.2", title: "Outline and mounting dimensions", role: requirement, key: outline, summary: "Drawing or figure with the outline, mounting dimensions and mounting surface accuracy.", sentence: "The outline, the mounting dimensions and the accuracy of the mounting surface are given in {drawing}.", blanks: [{key: drawing, name: "drawing or figure", kind: drawing-reference}]}
   - id: "5.4.3"
     title: Gyro axes
     role: requirement
     key: axes
     summary: How the case reference axes are located (index type) and the drawing defining the IRA.
+    sentence: "The case reference axes are located by a {index} index, and the input reference axis is defined in {drawing}."
     blanks:
       - {key: index, name: "reference index", kind: choice, choices: [notch, pin, scribe-line], open_choice: true}
       - {key: drawing, name: "drawing or figure", kind: drawing-reference}
-  - {id: "5.4.4", title: "Weight", role: requirement, key: weight, summary: "Mass of the gyro with the parts it includes.", blanks: [{key: value, name: "weight", kind: tolerance, dimension_of: [kg], units: [g], open_unit: true, tolerance_units: [g], open_tolerance_unit: true}]}
+  - {id: "5.4.4", title: "Weight", role: requirement, key: weight, summary: "Mass of the gyro with the parts it includes.", sentence: "The gyro shall weigh {value}.", blanks: [{key: value, name: "weight", kind: tolerance, dimension_of: [kg], units: [g], open_unit: true, tolerance_units: [g], open_tolerance_unit: true}]}
   - id: "5.4.5"
     title: Seal
     role: requirement
     key: seal
     summary: Largest equivalent helium leak rate under a stated pressure, temperature and time.
+    sentence: "The equivalent helium leak rate shall not exceed {leak_rate} under a pressure of {pressure} at a gyro temperature of {temperature}, applied for at least {duration}."
     blanks:
       - {key: leak_rate, name: "helium leak rate", kind: value, units: [cm^3/s], open_unit: true}
       - {key: pressure, name: "pressure", kind: tolerance, units: [Pa], tolerance_units: [Pa]}
@@ -327,15 +358,16 @@ clauses:
     role: requirement
     key: identification
     summary: Where and how the gyro is marked, and the drawing of its axes marking.
+    sentence: "The gyro shall be marked as shown in {drawing}, with its axes identified as shown in {axes_marking}."
     blanks:
       - {key: drawing, name: "marking drawing", kind: drawing-reference}
       - {key: axes_marking, name: "axes identification drawing or figure", kind: drawing-reference}
-  - {id: "5.4.7", title: "Acoustic noise", role: requirement, key: acoustic_noise, summary: "The standard the gyro's acoustic emissions conform to.", blanks: [{key: standard, name: "acoustic noise standard", kind: text}]}
+  - {id: "5.4.7", title: "Acoustic noise", role: requirement, key: acoustic_noise, summary: "The standard the gyro's acoustic emissions conform to.", sentence: "The gyro's acoustic emissions shall conform to {standard}.", blanks: [{key: standard, name: "acoustic noise standard", kind: text}]}
 
   - {id: "5.5", title: "Electrical interface requirements", role: requirement, path: requirements.electrical, summary: "Electrical characteristics of the gyro."}
   - {id: "5.5.1", title: "Schematic", role: requirement, key: schematic, summary: "Interface control drawing with test points and pin functions."}
-  - {id: "5.5.2", title: "Impedances", role: requirement, key: impedances, summary: "Impedances of the gyro circuits.", blanks: [{key: value, name: "impedance", kind: value, units: [ohm]}]}
-  - {id: "5.5.3", title: "Input power", role: requirement, key: input_power, summary: "Largest input power, with supply frequency, voltage, ripple and currents.", blanks: [{key: limit, name: "input power", kind: value, units: [W]}]}
+  - {id: "5.5.2", title: "Impedances", role: requirement, key: impedances, summary: "Impedances of the gyro circuits.", sentence: "The impedances of the gyro circuits shall be {value}.", blanks: [{key: value, name: "impedance", kind: value, units: [ohm]}]}
+  - {id: "5.5.3", title: "Input power", role: requirement, key: input_power, summary: "Largest input power, with supply frequency, voltage, ripple and currents.", sentence: "The input power shall not exceed {limit}.", blanks: [{key: limit, name: "input power", kind: value, units: [W]}]}
   - {id: "5.5.4", title: "Test points", role: requirement, key: test_points, summary: "Signals brought out for monitoring and testing."}
   - {id: "5.5.5", title: "Grounding", role: requirement, key: grounding, summary: "Isolation and grounding of returns, shields and chassis."}
   - id: "5.5.6"
@@ -612,6 +644,7 @@ clauses:
     role: requirement
     key: non_operating
     summary: Storage life and dormant life.
+    sentence: "The gyro shall have a storage life of at least {storage} and a dormant life of at least {dormant}."
     blanks:
       - {key: storage, name: "storage life", kind: value, units: [years], open_unit: true}
       - {key: dormant, name: "dormant life", kind: value, units: [years], open_unit: true}
@@ -620,12 +653,13 @@ clauses:
     role: requirement
     key: operating
     summary: Operating life and the least number of start cycles.
+    sentence: "The gyro shall have an operating life of at least {duration} and withstand at least {start_cycles} start cycles."
     blanks:
       - {key: duration, name: "operating life", kind: value, units: [h], open_unit: true}
       - {key: start_cycles, name: "minimum start cycles", kind: value}
   - {id: "5.8", title: "Reliability", role: requirement, path: requirements.reliability, summary: "Reliability program and MTBF."}
-  - {id: "5.8.1", title: "Reliability program", role: requirement, key: program, summary: "The standard the reliability program conforms to.", blanks: [{key: standard, name: "reliability program standard", kind: text}]}
-  - {id: "5.8.2", title: "Mean time between failure (MTBF)", role: requirement, key: mtbf, summary: "Least mean time between failures.", blanks: [{key: minimum, name: "MTBF", kind: value, units: [h]}]}
+  - {id: "5.8.1", title: "Reliability program", role: requirement, key: program, summary: "The standard the reliability program conforms to.", sentence: "The reliability program shall conform to {standard}.", blanks: [{key: standard, name: "reliability program standard", kind: text}]}
+  - {id: "5.8.2", title: "Mean time between failure (MTBF)", role: requirement, key: mtbf, summary: "Least mean time between failures.", sentence: "The mean time between failures shall be at least {minimum}.", blanks: [{key: minimum, name: "MTBF", kind: value, units: [h]}]}
 
   - {id: "6", title: "Quality assurance provisions", role: heading, path: quality, summary: "How conformance is verified."}
   - {id: "6.1", title: "Classification of tests", role: quality-assurance, key: classification, summary: "The test classes: acceptance, qualification, reliability."}
