@@ -727,8 +727,9 @@ fn bad_arguments_exit_2() {
     assert_eq!(code, 2);
 }
 
-/// Every sentence of the catalog (Part I only) names each blank of its clause exactly once, so a
-/// rendered requirement shows every value the writer filled and none twice.
+/// Every clause of Part I with blanks has a sentence, and only Part I clauses have one; it names
+/// each blank of its clause exactly once, so a rendered requirement shows every value the writer
+/// filled and none twice.
 #[test]
 fn every_sentence_names_each_blank_of_its_clause_once() {
     use cvgspec::standard::SentencePart;
@@ -742,8 +743,13 @@ fn every_sentence_names_each_blank_of_its_clause_once() {
         }
     }
     let cat = catalog();
-    let mut with = 0;
     for c in &cat.clauses {
+        assert_eq!(
+            c.sentence.is_some(),
+            c.part == Part::I && !c.blanks.is_empty(),
+            "{}: a sentence exactly for the Part I clauses with blanks",
+            c.id
+        );
         let Some(s) = &c.sentence else { continue };
         assert_eq!(c.part, Part::I, "{}", c.id);
         let mut counts = vec![0; c.blanks.len()];
@@ -751,7 +757,5 @@ fn every_sentence_names_each_blank_of_its_clause_once() {
         for (b, n) in c.blanks.iter().zip(&counts) {
             assert_eq!(*n, 1, "{}: blank \"{}\" named {n} times", c.id, b.name);
         }
-        with += 1;
     }
-    assert!(with >= 70, "sentences of {with} clauses");
 }

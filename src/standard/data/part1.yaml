@@ -375,6 +375,7 @@ clauses:
     role: requirement
     key: output_signals
     summary: Type and characteristics of the output signals, with the Figure 2 wave shape of pulse outputs.
+    sentence: "The pulse output shall have the Figure 2 wave shape within these limits: steady low voltage V1 between {wave_shape.v1.minimum} and {wave_shape.v1.maximum}, overshoot V2 at most {wave_shape.v2.maximum}, undershoot V3 at least {wave_shape.v3.minimum}, steady high voltage V4 between {wave_shape.v4.minimum} and {wave_shape.v4.maximum}, low-voltage transient V5 at most {wave_shape.v5.maximum}; rise time tr between {wave_shape.tr.minimum} and {wave_shape.tr.maximum}, fall time tf between {wave_shape.tf.minimum} and {wave_shape.tf.maximum}, turn-on transient t1 between {wave_shape.t1.minimum} and {wave_shape.t1.maximum}, high-voltage time t2 between {wave_shape.t2.minimum} and {wave_shape.t2.maximum}, ratio t1/t2 at most {wave_shape.t1_t2.maximum}, period T between {wave_shape.period.minimum} and {wave_shape.period.maximum}, and duty cycle t2/T between {wave_shape.t2_period.minimum} and {wave_shape.t2_period.maximum}."
     blanks:
       - {key: wave_shape.v1.maximum, name: "V1 steady state low voltage maximum", kind: value, units: [V]}
       - {key: wave_shape.v1.minimum, name: "V1 steady state low voltage minimum", kind: value, units: [V]}
@@ -401,6 +402,7 @@ clauses:
     role: requirement
     key: temperature_sensors
     summary: Output, self-heating and scale factor of the built-in temperature sensors.
+    sentence: "Each temperature sensor shall read {output} over the operating range, raise the temperature by no more than {self_heating} through self-heating, and have a {scale_factor_sign} scale factor of {scale_factor}."
     blanks:
       - {key: output, name: "sensor output over the operating range", kind: tolerance, units: [V], open_unit: true, tolerance_units: [V], open_tolerance_unit: true}
       - {key: self_heating, name: "self-heating temperature rise", kind: value, units: [degC]}
@@ -411,6 +413,7 @@ clauses:
     role: requirement
     key: insulation_resistance
     summary: Least insulation resistance between isolated circuits and case, at a stated dc voltage and time.
+    sentence: "The insulation resistance between isolated circuits and the case shall be at least {minimum} with {voltage} dc applied for {duration}."
     blanks:
       - {key: minimum, name: "insulation resistance", kind: value, units: [Mohm]}
       - {key: voltage, name: "dc test voltage", kind: tolerance, units: [V], tolerance_units: [V]}
@@ -420,17 +423,19 @@ clauses:
     role: requirement
     key: dielectric_strength
     summary: Largest leakage current under a stated ac voltage, frequency and time.
+    sentence: "With {voltage} rms at {frequency} applied for {duration}, the leakage current shall not exceed {leakage_current}."
     blanks:
       - {key: leakage_current, name: "leakage current", kind: value, units: [nA]}
       - {key: voltage, name: "rms test voltage", kind: tolerance, units: [V], tolerance_units: [V]}
       - {key: frequency, name: "test frequency", kind: value, units: [Hz]}
       - {key: duration, name: "application time", kind: tolerance, units: [s], tolerance_units: [s]}
-  - {id: "5.5.10", title: "Electromagnetic interference", role: requirement, key: electromagnetic_interference, summary: "The standard the electromagnetic emissions and susceptibility conform to.", blanks: [{key: standard, name: "EMI standard", kind: text}]}
+  - {id: "5.5.10", title: "Electromagnetic interference", role: requirement, key: electromagnetic_interference, summary: "The standard the electromagnetic emissions and susceptibility conform to.", sentence: "Electromagnetic emissions and susceptibility shall conform to {standard}.", blanks: [{key: standard, name: "EMI standard", kind: text}]}
   - id: "5.5.11"
     title: Electrostatic discharge (ESD)
     role: requirement
     key: esd
     summary: The ESD immunity standard, the discharge model and level applied to any surface.
+    sentence: "The gyro shall withstand electrostatic discharge to {standard}, at {level} ({model}), on any surface."
     blanks:
       - {key: standard, name: "ESD standard", kind: text}
       - {key: level, name: "discharge level", kind: value, units: [V], open_unit: true}
@@ -440,7 +445,7 @@ clauses:
   - {id: "5.6.1", title: "Storage", role: requirement, key: storage, summary: "Environments of storage after which all requirements are met (levels chosen in 5.6.4)."}
   - {id: "5.6.2", title: "Transport", role: requirement, key: transport, summary: "Environments of transport, packaged per clause 7, after which all requirements are met."}
   - {id: "5.6.3", title: "Operation", role: requirement, key: operation, summary: "The operating and survival environment sets."}
-  - {id: "5.6.3.1", title: "Operating environment", role: requirement, key: operating, summary: "Environments during which all requirements are met, except those with stated degraded performance.", blanks: [{key: degraded_environments, name: "environments with degraded performance", kind: text}]}
+  - {id: "5.6.3.1", title: "Operating environment", role: requirement, key: operating, summary: "Environments during which all requirements are met, except those with stated degraded performance.", sentence: "All requirements shall be met in the operating environment, except in these environments, where the degraded performance stated applies: {degraded_environments}", blanks: [{key: degraded_environments, name: "environments with degraded performance", kind: text}]}
   - {id: "5.6.3.2", title: "Survival environment, operating", role: requirement, key: survival_operating, summary: "Environments the operating (not in use) gyro survives."}
   - {id: "5.6.3.3", title: "Survival environment, non-operating", role: requirement, key: survival_non_operating, summary: "Environments the non-operating gyro survives."}
   - {id: "5.6.4", title: "Environments", role: heading, key: environments, summary: "The menu of environments; each level item names the sets (5.6.1 to 5.6.3.3) it applies to."}
@@ -450,6 +455,7 @@ clauses:
     role: environment
     key: linear
     summary: Sinusoidal linear vibration displacement and acceleration over frequency bands, sweep rate and exposure.
+    sentence: "For {levels.0.applies_to}: sinusoidal linear vibration of {levels.0.displacement} double amplitude over {levels.0.displacement_band} and {levels.0.acceleration} peak over {levels.0.acceleration_band}, swept at {levels.0.sweep_rate} per octave, for {levels.0.exposure}."
     blanks:
       - &applies_to {key: levels.0.applies_to, name: "environment sets this level applies to", kind: choice, choices: [storage, transport, operating, survival-operating, survival-non-operating]}
       - {key: levels.0.displacement, name: "double amplitude", kind: value, units: [cm], open_unit: true}
@@ -463,6 +469,7 @@ clauses:
     role: environment
     key: angular
     summary: Sinusoidal angular vibration over a frequency band, sweep rate and exposure.
+    sentence: "For {levels.0.applies_to}: sinusoidal angular vibration of {levels.0.acceleration} peak over {levels.0.band}, swept at {levels.0.sweep_rate} per octave, for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.acceleration, name: "peak angular acceleration", kind: value, units: [rad/s^2], open_unit: true}
@@ -474,6 +481,7 @@ clauses:
     role: environment
     key: mechanical_shock
     summary: Peak shock, wave shape, duration and number of shocks.
+    sentence: "For {levels.0.applies_to}: {levels.0.count} shocks of {levels.0.peak} peak, {levels.0.wave_shape} wave shape, lasting {levels.0.duration}."
     blanks:
       - *applies_to
       - {key: levels.0.peak, name: "peak acceleration", kind: value, units: [m/s^2, g]}
@@ -486,6 +494,7 @@ clauses:
     role: environment
     key: linear
     summary: Sustained linear acceleration and its exposure time.
+    sentence: "For {levels.0.applies_to}: a sustained linear acceleration of {levels.0.acceleration} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.acceleration, name: "acceleration", kind: value, units: [m/s^2, g]}
@@ -495,6 +504,7 @@ clauses:
     role: environment
     key: angular
     summary: Sustained angular acceleration and its exposure time.
+    sentence: "For {levels.0.applies_to}: a sustained angular acceleration of {levels.0.acceleration} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.acceleration, name: "angular acceleration", kind: value, units: [rad/s^2], open_unit: true}
@@ -504,6 +514,7 @@ clauses:
     role: environment
     key: temperature
     summary: Temperature range (the operating range of a gyro without temperature control).
+    sentence: "For {levels.0.applies_to}: temperatures across {levels.0.range}."
     blanks:
       - *applies_to
       - {key: levels.0.range, name: "temperature range", kind: range, units: [degC]}
@@ -512,6 +523,7 @@ clauses:
     role: environment
     key: thermal_shock
     summary: Temperature step between two limits within a stated time.
+    sentence: "For {levels.0.applies_to}: a temperature step between {levels.0.range} completed within {levels.0.transition}."
     blanks:
       - *applies_to
       - {key: levels.0.range, name: "temperature limits", kind: range, units: [degC]}
@@ -521,6 +533,7 @@ clauses:
     role: environment
     key: thermal_radiation
     summary: Radiant flux over a wavelength band and its exposure time.
+    sentence: "For {levels.0.applies_to}: thermal radiation of {levels.0.irradiance} over {levels.0.wavelength} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.irradiance, name: "irradiance", kind: value, units: [W/m^2], open_unit: true}
@@ -531,6 +544,7 @@ clauses:
     role: environment
     key: pressure
     summary: Range of ambient air pressure.
+    sentence: "For {levels.0.applies_to}: ambient air pressure across {levels.0.range}."
     blanks:
       - *applies_to
       - {key: levels.0.range, name: "pressure range", kind: range, units: [Pa], open_unit: true}
@@ -539,6 +553,7 @@ clauses:
     role: environment
     key: acoustic_noise
     summary: Sound pressure level over a frequency band and its exposure time.
+    sentence: "For {levels.0.applies_to}: a sound pressure level of {levels.0.level} over {levels.0.band} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.level, name: "sound pressure level re 20 uPa", kind: value, units: [dB]}
@@ -549,6 +564,7 @@ clauses:
     role: environment
     key: humidity
     summary: Relative humidity at a temperature for a duration.
+    sentence: "For {levels.0.applies_to}: {levels.0.relative_humidity} relative humidity at {levels.0.temperature} for {levels.0.duration}."
     blanks:
       - *applies_to
       - {key: levels.0.relative_humidity, name: "relative humidity", kind: value, units: ["%"]}
@@ -559,6 +575,7 @@ clauses:
     role: environment
     key: air_currents
     summary: Air flow speed, with axes and direction.
+    sentence: "For {levels.0.applies_to}: air currents of {levels.0.speed}."
     blanks:
       - *applies_to
       - {key: levels.0.speed, name: "air speed", kind: value, units: [m/s], open_unit: true}
@@ -567,6 +584,7 @@ clauses:
     role: environment
     key: fungus
     summary: Fungus types, exposure length, temperature and humidity.
+    sentence: "For {levels.0.applies_to}: exposure to fungus."
     blanks:
       - *applies_to
   - id: "5.6.4.12"
@@ -574,6 +592,7 @@ clauses:
     role: environment
     key: salt_spray
     summary: Salt solution concentration and exposure time.
+    sentence: "For {levels.0.applies_to}: salt spray of {levels.0.concentration} concentration for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.concentration, name: "salt concentration", kind: value, units: ["%"]}
@@ -583,6 +602,7 @@ clauses:
     role: environment
     key: nuclear_radiation
     summary: Total dose, dose rate, and particle fluence and energy.
+    sentence: "For {levels.0.applies_to}: a total dose of {levels.0.dose} at {levels.0.dose_rate}, and {levels.0.particles} particles of at least {levels.0.energy} to a fluence of {levels.0.fluence}."
     blanks:
       - *applies_to
       - {key: levels.0.dose, name: "total dose", kind: value, units: [J/kg, rd(Si)]}
@@ -595,6 +615,7 @@ clauses:
     role: environment
     key: magnetic_fields
     summary: Magnetic flux density and exposure time, with axes and direction.
+    sentence: "For {levels.0.applies_to}: a magnetic flux density of {levels.0.field} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.field, name: "flux density", kind: value, units: [mT], open_unit: true}
@@ -604,6 +625,7 @@ clauses:
     role: environment
     key: electromagnetic_fields
     summary: The standard the gyro's electromagnetic field tolerance conforms to.
+    sentence: "For {levels.0.applies_to}: electromagnetic fields to {levels.0.standard}."
     blanks:
       - *applies_to
       - {key: levels.0.standard, name: "electromagnetic field standard", kind: text}
@@ -612,6 +634,7 @@ clauses:
     role: environment
     key: sand_and_dust
     summary: Particle concentration, air velocity and exposure time.
+    sentence: "For {levels.0.applies_to}: sand and dust of {levels.0.concentration} carried at {levels.0.velocity} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.concentration, name: "particle concentration", kind: value, units: [kg/m^3], open_unit: true}
@@ -622,6 +645,7 @@ clauses:
     role: environment
     key: solar_radiation
     summary: Irradiance over a wavelength band and its exposure time.
+    sentence: "For {levels.0.applies_to}: solar radiation of {levels.0.irradiance} over {levels.0.wavelength} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.irradiance, name: "irradiance", kind: tolerance, units: [W/m^2], open_unit: true, tolerance_units: [W/m^2], open_tolerance_unit: true}
@@ -632,6 +656,7 @@ clauses:
     role: environment
     key: rain
     summary: Rain rate, smallest droplet size and exposure time.
+    sentence: "For {levels.0.applies_to}: rain of {levels.0.rate} with droplets of at least {levels.0.droplet_diameter} for {levels.0.exposure}."
     blanks:
       - *applies_to
       - {key: levels.0.rate, name: "rain rate", kind: tolerance, units: [mm/h], open_unit: true, tolerance_units: [mm/h], open_tolerance_unit: true}
@@ -671,15 +696,16 @@ clauses:
   - {id: "6.2.2.3", title: "Rejection and retest", role: quality-assurance, key: rejection, summary: "What happens when a sampled gyro fails."}
   - {id: "6.2.2.4", title: "Defects in items already accepted", role: quality-assurance, key: defects, summary: "The manufacturer's duty to advise on defects in delivered gyros."}
   - {id: "6.3", title: "Qualification tests", role: heading, key: qualification}
-  - {id: "6.3.1", title: "Qualification test samples", role: quality-assurance, key: samples, summary: "Number of gyros submitted for qualification and how they are identified.", blanks: [{key: count, name: "number of sample gyros", kind: value}]}
+  - {id: "6.3.1", title: "Qualification test samples", role: quality-assurance, key: samples, summary: "Number of gyros submitted for qualification and how they are identified.", sentence: "{count} gyros shall be submitted for qualification, each identified as a qualification sample.", blanks: [{key: count, name: "number of sample gyros", kind: value}]}
   - {id: "6.3.2", title: "Qualification tests", role: quality-assurance, key: tests, summary: "Tests of 6.6 (or combinations) run for qualification."}
   - {id: "6.4", title: "Reliability tests", role: heading, key: reliability}
-  - {id: "6.4.1", title: "Burn-in", role: quality-assurance, key: burn_in, summary: "Burn-in duration and its environmental and operating conditions.", blanks: [{key: duration, name: "burn-in period", kind: value, units: [h]}]}
+  - {id: "6.4.1", title: "Burn-in", role: quality-assurance, key: burn_in, summary: "Burn-in duration and its environmental and operating conditions.", sentence: "Each gyro shall be burned in for {duration} before its acceptance tests.", blanks: [{key: duration, name: "burn-in period", kind: value, units: [h]}]}
   - id: "6.4.2"
     title: Demonstration testing
     role: quality-assurance
     key: demonstration
     summary: Number of units and test hours that demonstrate the MTBF of 5.8.2.
+    sentence: "The MTBF of 5.8.2 shall be demonstrated on {units} units, each run for at least {hours_each}, for at least {total_hours} in all."
     blanks:
       - {key: units, name: "number of units", kind: value}
       - {key: hours_each, name: "minimum hours per unit", kind: value, units: [h]}
@@ -770,17 +796,19 @@ clauses:
     role: delivery
     path: delivery
     summary: How the gyro is preserved, packaged, packed and its shipping containers marked.
+    sentence: "Preservation and packaging: {preservation_and_packaging} Packing: {packing} Marking of shipping containers: {marking}"
     blanks:
       - {key: preservation_and_packaging, name: "preservation and packaging", kind: text}
       - {key: packing, name: "packing", kind: text}
       - {key: marking, name: "marking of shipping containers", kind: text}
   - {id: "8", title: "Notes", role: heading, path: notes, summary: "Information for the procuring organization."}
-  - {id: "8.1", title: "Intended use", role: note, key: intended_use, summary: "The application, where describing it helps.", blanks: [{key: description, name: "intended use", kind: text}]}
+  - {id: "8.1", title: "Intended use", role: note, key: intended_use, summary: "The application, where describing it helps.", sentence: "Intended use: {description}", blanks: [{key: description, name: "intended use", kind: text}]}
   - id: "8.2"
     title: Ordering data
     role: note
     key: ordering_data
     summary: What the procuring documents state when the gyro is ordered.
+    sentence: "The procuring documents shall state: this specification ({specification}); the level of packaging and packing ({packaging_level}); the mode of shipment ({shipment}); whether sampling plan tests are run ({sampling_tests}); the number of preproduction samples for qualification ({preproduction_samples}); and the data package ({data_package})."
     blanks:
       - {key: specification, name: "title, number and date of this specification", kind: text}
       - {key: packaging_level, name: "level of packaging and packing", kind: text}
@@ -793,5 +821,6 @@ clauses:
     role: note
     key: model_equation
     summary: The form of the 8.3 model equation that matches the output type and operating mode.
+    sentence: "The model equation is stated in its {form} form."
     blanks:
       - {key: form, name: "model equation form", kind: choice, choices: [analog, digital, frequency, ratiometric, whole-angle]}
