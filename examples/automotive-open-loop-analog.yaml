@@ -723,7 +723,7 @@ tests:
       axis: ira
       orientation: vertical
       alignment: 5 mrad
-      duration: 2 h
+      duration: 8 h
       sample_interval: 0.01 s
   alignment_series:
     classes: [acceptance]

@@ -11,9 +11,9 @@
 //! structure has (B.1: the pattern turns by at most the case angle), so every angle or rate they
 //! derive by dividing by k is the least the resonator can give.
 
+use crate::device::resonator::{Stated, StatedMode, StatedResonator};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::quantity::format_sig;
-use crate::device::resonator::{Stated, StatedMode, StatedResonator};
 use crate::resonator::{Resonator, products};
 use crate::spec::Spec;
 

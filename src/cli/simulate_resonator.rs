@@ -7,13 +7,13 @@ use std::process::ExitCode;
 
 use clap::{Args, ValueEnum};
 
+use crate::device::resonator::{Stated, StatedError, StatedMode, StatedResonator};
 use crate::quantity::{Dimension, Quantity, format_sig};
 use crate::resonator::Resonator;
 use crate::resonator::fidelity::{Choice, Fidelity};
 use crate::resonator::mechanization::{LoopGains, Mechanization};
 use crate::resonator::products;
 use crate::resonator::scenes::{Interrupt, PrimaryOutput, Run, Scene, SceneKind};
-use crate::device::resonator::{Stated, StatedError, StatedMode, StatedResonator};
 use crate::resonator::stimulus::{RateProfile, Vibration};
 use crate::spec::Spec;
 

@@ -6,8 +6,8 @@
 
 use std::fmt;
 
-use crate::resonator::parameters::{ParameterError, Resonator};
 use crate::diagnostic::Location;
+use crate::resonator::parameters::{ParameterError, Resonator};
 use crate::spec::{BlankValue, Filled, Spec};
 
 /// One stated value in SI units (a fraction for a percentage, rad for an angle) and its source.

@@ -259,20 +259,16 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials. N, linearity and misalignment resolve in every
-/// example; the rate random walk K does not: with R stated too, the 12.11.4.1.2 b) fit trades K
-/// against R at the longest cluster times and its K estimate scatters low, so a device at twice the
-/// K limit still passes 8 to 25 % of the time (standard error ≤ 0.04 at 100 trials, against the 5 %
-/// the verdict needs). The tactical B limit is read where N and K leave almost no plateau.
+/// The examples' simulated findings at 100 trials: none is an error. N, linearity and misalignment
+/// resolve in every example (r at its floor of 1.22); K, read only in the last octaves of each
+/// record, and the tactical B, read where N and K leave little plateau, are warnings that the
+/// analytic `testability/drift-record-length` rule also raises.
 #[test]
 fn the_examples_on_the_bench() {
     let expected: [(&str, &[&str]); 3] = [
-        ("examples/automotive-open-loop-analog.yaml", &["5.3.3.2.c"]),
-        ("examples/navigation-hrg-whole-angle.yaml", &["5.3.3.2.c"]),
-        (
-            "examples/tactical-mems-digital.yaml",
-            &["5.3.3.2.b", "5.3.3.2.c"],
-        ),
+        ("examples/automotive-open-loop-analog.yaml", &[]),
+        ("examples/navigation-hrg-whole-angle.yaml", &[]),
+        ("examples/tactical-mems-digital.yaml", &[]),
     ];
     assert_eq!(
         examples().iter().map(|p| rel(p)).collect::<Vec<_>>(),

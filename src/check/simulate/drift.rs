@@ -3,12 +3,13 @@
 //! variance and its coefficient fit (12.11.4.1.2 b), `analysis::allan_fit`). The device has every
 //! stated limit (the bias and the other noise terms too); the coefficient under test is f × its limit.
 //!
-//! Reduction: a record is simulated with at most [`MAX_SAMPLES`] samples. Where the stated sample
-//! interval τ0 would give more, the run is simulated at D·τ0 (D the smallest power of two that fits)
-//! and the fit reads the octave cluster times from D·τ0 up. This is exact for N and Q (white rate
-//! and white angle noise at D·τ0 are the D-sample means of those at τ0) and for R, and holds for B
-//! and K at every τ ≫ D·τ0 where they matter; what is lost is the cluster times below D·τ0, where
-//! only N and Q are read and their estimate already rests on tens of thousands of samples.
+//! Reduction: a record of more than [`MAX_SAMPLES`] samples is simulated at D·τ0 (D a power of
+//! two) and the fit reads the octave cluster times from D·τ0 up. This is exact for N and Q (white
+//! rate and white angle noise at D·τ0 are the D-sample means of those at τ0) and for R, and holds for
+//! B and K at every τ ≫ D·τ0 where they matter. What it loses is the cluster times below D·τ0, so D
+//! stops growing once D·τ0 would pass an eighth of the τ where angle random walk stops dominating
+//! (three octaves of white-noise region stay for the fit to read N from), unless the record would
+//! then exceed [`HARD_CAP`] samples.
 
 use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
 use crate::analysis::allan::{TauSet, overlapping_allan_variance};
@@ -20,8 +21,32 @@ use crate::quantity::format_sig;
 use crate::sim::{Conditions, Orientation, Quantization, Scene, Simulation};
 use crate::spec::Spec;
 
-/// Most samples of one simulated drift record.
+/// Samples of one simulated drift record above which the record is thinned, as far as the
+/// white-noise region allows.
 pub const MAX_SAMPLES: usize = 1 << 14;
+
+/// Samples of one simulated drift record above which it is thinned whatever it loses.
+pub const HARD_CAP: f64 = (1u64 << 20) as f64;
+
+/// The cluster time below which angle random walk dominates the Allan variance of the device:
+/// where N²/τ meets the flicker floor (0.664·B)² or the rate random walk K²τ/3 (12.11.4.1.2 b),
+/// IEEE 952 Annex C slopes), the nearer of the two; unbounded when N is the only term or absent.
+fn white_region(c: &Coefficients) -> f64 {
+    let noise = &c.noise;
+    let n2 = noise.n * noise.n;
+    if n2 == 0.0 {
+        return f64::INFINITY;
+    }
+    let floor = 0.664 * noise.b;
+    let mut tau = f64::INFINITY;
+    if floor > 0.0 {
+        tau = tau.min(n2 / (floor * floor));
+    }
+    if noise.k > 0.0 {
+        tau = tau.min(3f64.sqrt() * noise.n / noise.k);
+    }
+    tau
+}
 
 const PROCEDURE: &str = "12.11";
 
@@ -89,12 +114,13 @@ impl DriftRun {
                 format_sig(tau0, 3)
             )));
         }
+        let params = SceneParameters::from_spec(spec)?;
+        let keep = white_region(&Device::from_spec(spec, tau0)?.coefficients) / 8.0;
         let mut d = 1.0f64;
-        while stated / d > MAX_SAMPLES as f64 {
+        while stated / d > MAX_SAMPLES as f64 && (2.0 * d * tau0 <= keep || stated / d > HARD_CAP) {
             d *= 2.0;
         }
         let interval = d * tau0;
-        let params = SceneParameters::from_spec(spec)?;
         let device = Device::from_spec(spec, interval)?;
         let reference = params.reference_temperature_c.unwrap_or(25.0);
         let conditions = Conditions {
