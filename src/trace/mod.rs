@@ -4,6 +4,8 @@
 //! maps it to, plus explicit `verifies:` links); each included test must verify a stated requirement
 //! (6.6 lists no test method without a clause 5 requirement).
 
+use std::sync::OnceLock;
+
 use serde::Serialize;
 
 use crate::diagnostic::{Diagnostic, Location};
@@ -74,11 +76,11 @@ struct IncludedTest<'a> {
 
 /// Derives the compliance matrix of a document and the traceability findings.
 pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
-    let cat = catalog();
     let mut diags = Vec::new();
     let tests = included_tests(spec, &mut diags);
     let mut entries = Vec::new();
-    for requirement in traced_requirements() {
+    for (requirement, methods) in requirement_methods() {
+        let requirement = *requirement;
         let Some(node) = spec.clauses.get(requirement) else {
             continue;
         };
@@ -99,7 +101,6 @@ pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
             .iter()
             .filter(|t| t.verifies.iter().any(|r| r == requirement))
             .collect();
-        let methods: Vec<&str> = cat.tests_for(requirement).collect();
         let status = if !verifying.is_empty() {
             Status::Verified
         } else if methods.is_empty() {
@@ -192,12 +193,10 @@ fn included_tests<'a>(spec: &'a Spec, diags: &mut Vec<Diagnostic>) -> Vec<Includ
         // A test carries out its own Annex C rows and, as a part of its series, those of the test
         // methods it lies under (6.6.11.3.1 angle random walk is part of 6.6.11.3 random drift, which
         // Annex C maps 5.3.3.2 to).
-        let mut verifies: Vec<String> = traced_requirements()
-            .filter(|r| {
-                cat.tests_for(r)
-                    .any(|t| is_same_or_below(&node.clause.id, t))
-            })
-            .map(str::to_owned)
+        let mut verifies: Vec<String> = requirement_methods()
+            .iter()
+            .filter(|(_, methods)| methods.iter().any(|t| is_same_or_below(&node.clause.id, t)))
+            .map(|(r, _)| (*r).to_owned())
             .collect();
         for l in &node.verifies {
             check_link(spec, &node.clause.id, l, diags);
@@ -257,16 +256,22 @@ fn included_tests<'a>(spec: &'a Spec, diags: &mut Vec<Diagnostic>) -> Vec<Includ
 }
 
 /// Every requirement the matrix can hold, in catalog order: the Annex C rows and the requirements
-/// the catalog's trace links add (lettered items and the documented resolutions).
-fn traced_requirements() -> impl Iterator<Item = &'static str> {
-    let cat = catalog();
-    cat.clauses
-        .iter()
-        .filter(|c| {
-            cat.compliance_for(&c.id).is_some()
-                || cat.trace_links.iter().any(|l| l.requirement == c.id)
-        })
-        .map(|c| c.id.as_str())
+/// the catalog's trace links add (lettered items and the documented resolutions), each with the
+/// test methods that verify it. Built once: a scan of the catalog per included test was most of the
+/// time of a trace.
+fn requirement_methods() -> &'static [(&'static str, Vec<&'static str>)] {
+    static METHODS: OnceLock<Vec<(&'static str, Vec<&'static str>)>> = OnceLock::new();
+    METHODS.get_or_init(|| {
+        let cat = catalog();
+        cat.clauses
+            .iter()
+            .filter(|c| {
+                cat.compliance_for(&c.id).is_some()
+                    || cat.trace_links.iter().any(|l| l.requirement == c.id)
+            })
+            .map(|c| (c.id.as_str(), cat.tests_for(&c.id).collect()))
+            .collect()
+    })
 }
 
 /// Whether clause `id` is `ancestor` or numbered below it ("6.6.11.3.1" is below "6.6.11.3").
