@@ -31,7 +31,7 @@ use std::fmt;
 
 use crate::model::{Bandwidth, Coefficients, Markov, ModelError, OutputType};
 use crate::quantity::{Quantity, Statistic};
-use crate::sim::{Orientation, TemperatureLeg};
+use crate::sim::{Conditions, Orientation, TemperatureLeg};
 use crate::spec::{BlankValue, Spec};
 use crate::standard;
 
@@ -599,6 +599,18 @@ impl SceneParameters {
             ]);
         }
         Ok(p)
+    }
+
+    /// The conditions of a static test at the stated latitude, run at the reference temperature
+    /// (ΔT = 0; 25 °C where none is stated).
+    pub fn conditions(&self) -> Conditions {
+        let reference = self.reference_temperature_c.unwrap_or(25.0);
+        Conditions {
+            latitude: self.latitude.unwrap_or(0.0),
+            reference_temperature_c: reference,
+            temperature_c: reference,
+            ..Conditions::default()
+        }
     }
 
     /// The drift run's sample rate: 1 / 12.11.3.1 sample interval where stated.

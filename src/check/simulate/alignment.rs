@@ -21,7 +21,7 @@ use crate::check::consistency::read::{count, quantity, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::Coefficients;
 use crate::quantity::format_sig;
-use crate::sim::{Conditions, Quantization, RunError, Scene, Simulation};
+use crate::sim::{Quantization, RunError, Scene, Simulation};
 use crate::spec::{BlankValue, Spec};
 
 /// Samples per table revolution of the simulated run.
@@ -122,13 +122,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         Ok(s) => s,
         Err(e) => return not(e.to_string()),
     };
-    let reference = params.reference_temperature_c.unwrap_or(25.0);
-    let conditions = Conditions {
-        latitude: params.latitude.unwrap_or(0.0),
-        reference_temperature_c: reference,
-        temperature_c: reference,
-        ..Conditions::default()
-    };
+    let conditions = params.conditions();
     let scene = Scene::Misalignment {
         table_rate: rate,
         revolutions: turns,

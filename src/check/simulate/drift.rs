@@ -122,13 +122,7 @@ impl DriftRun {
         }
         let interval = d * tau0;
         let device = Device::from_spec(spec, interval)?;
-        let reference = params.reference_temperature_c.unwrap_or(25.0);
-        let conditions = Conditions {
-            latitude: params.latitude.unwrap_or(0.0),
-            reference_temperature_c: reference,
-            temperature_c: reference,
-            ..Conditions::default()
-        };
+        let conditions = params.conditions();
         let scene = Scene::Drift {
             orientation: params.orientation.unwrap_or(Orientation::IraUp),
             duration: record,

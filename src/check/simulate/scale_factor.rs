@@ -275,13 +275,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             ));
         }
         let params = SceneParameters::from_spec(spec)?;
-        let reference = params.reference_temperature_c.unwrap_or(25.0);
-        let conditions = Conditions {
-            latitude: params.latitude.unwrap_or(0.0),
-            reference_temperature_c: reference,
-            temperature_c: reference,
-            ..Conditions::default()
-        };
+        let conditions = params.conditions();
         let series = Series::new(&rows, conditions);
         if series.samples() > MAX_TRIAL_SAMPLES {
             return Err(BenchError::Parameter(format!(
