@@ -10,6 +10,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use cvgspec::render::{self, Format, Options};
 use cvgspec::standard::{Blank, BlankKind, Clause};
 use cvgspec::template::{self, Choices};
+use rayon::prelude::*;
 
 /// A value of the blank's kind (the same shapes as the integration tests' filler).
 fn valid(c: &Clause, b: &Blank) -> Option<String> {
@@ -117,6 +118,15 @@ fn folder() -> Vec<String> {
         .collect()
 }
 
+/// Loads, traces and renders one specification; the bytes of its documents.
+fn load_and_render(text: &str, options: &Options) -> usize {
+    let loaded = cvgspec::spec::load("spec.yaml", black_box(text.as_bytes()), Default::default());
+    let spec = loaded.spec.expect("an example loads");
+    let (trace, _) = cvgspec::trace::trace(&spec);
+    let rendered = render::render(&spec, &trace, options).expect("renders");
+    rendered.files.iter().map(|f| f.bytes.len()).sum()
+}
+
 fn bench_folder(c: &mut Criterion) {
     let specs = folder();
     let options = Options {
@@ -128,21 +138,24 @@ fn bench_folder(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("load + trace + render 7 files, 100 specifications", |b| {
         b.iter(|| {
-            let mut bytes = 0;
-            for text in &specs {
-                let loaded = cvgspec::spec::load(
-                    "spec.yaml",
-                    black_box(text.as_bytes()),
-                    Default::default(),
-                );
-                let spec = loaded.spec.expect("an example loads");
-                let (trace, _) = cvgspec::trace::trace(&spec);
-                let rendered = render::render(&spec, &trace, &options).expect("renders");
-                bytes += rendered.files.iter().map(|f| f.bytes.len()).sum::<usize>();
-            }
-            bytes
+            specs
+                .iter()
+                .map(|t| load_and_render(t, &options))
+                .sum::<usize>()
         })
     });
+    // What `cvgspec render A.yaml B.yaml … --out DIR` does: the specifications in parallel.
+    group.bench_function(
+        "load + trace + render 7 files, 100 specifications, in parallel",
+        |b| {
+            b.iter(|| {
+                specs
+                    .par_iter()
+                    .map(|t| load_and_render(t, &options))
+                    .sum::<usize>()
+            })
+        },
+    );
     if cpu_time().is_some() {
         group.bench_function(
             "load + trace + render 7 files, 100 specifications, CPU time",
@@ -151,16 +164,7 @@ fn bench_folder(c: &mut Criterion) {
                     on_cpu(|| {
                         for _ in 0..iters {
                             for text in &specs {
-                                let loaded = cvgspec::spec::load(
-                                    "spec.yaml",
-                                    black_box(text.as_bytes()),
-                                    Default::default(),
-                                );
-                                let spec = loaded.spec.expect("an example loads");
-                                let (trace, _) = cvgspec::trace::trace(&spec);
-                                black_box(
-                                    render::render(&spec, &trace, &options).expect("renders"),
-                                );
+                                black_box(load_and_render(text, &options));
                             }
                         }
                     })

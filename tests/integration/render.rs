@@ -638,3 +638,73 @@ fn example_html_snapshots() {
         insta::assert_snapshot!(format!("render__tactical-mems-digital__{f}"), text);
     }
 }
+
+/// Several specifications in one run: each one's documents go to DIR/<file stem>/, byte for byte
+/// what a run of that specification alone writes; one specification with errors stops the whole set.
+#[test]
+fn several_specifications_render_into_one_folder_each() {
+    let dir = tempfile::tempdir().unwrap();
+    let all = dir.path().join("all");
+    let examples = common::examples();
+    let paths: Vec<String> = examples
+        .iter()
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    let mut args = vec!["render".to_owned()];
+    args.extend(paths.iter().cloned());
+    args.extend(["--out".to_owned(), all.to_string_lossy().into_owned()]);
+    let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+    let run = common::cvgspec(&refs);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for p in &examples {
+        let stem = p.file_stem().unwrap().to_string_lossy().into_owned();
+        let alone = dir.path().join(format!("alone-{stem}"));
+        let one = common::cvgspec(&[
+            "render",
+            &p.to_string_lossy(),
+            "--out",
+            &alone.to_string_lossy(),
+        ]);
+        assert_eq!(one.code, 0, "{}", one.stderr);
+        let mut names: Vec<String> = std::fs::read_dir(&alone)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names.len(), 7);
+        for name in names {
+            assert_eq!(
+                std::fs::read(all.join(&stem).join(&name)).unwrap(),
+                std::fs::read(alone.join(&name)).unwrap(),
+                "{stem}/{name}"
+            );
+        }
+    }
+    // A specification with errors among them: exit 1 and nothing written.
+    let bad = dir.path().join("bad.yaml");
+    std::fs::write(&bad, "document: [\n").unwrap();
+    let none = dir.path().join("none");
+    let run = common::cvgspec(&[
+        "render",
+        &paths[0],
+        &bad.to_string_lossy(),
+        "--out",
+        &none.to_string_lossy(),
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(
+        run.stderr.contains("nothing was rendered"),
+        "{}",
+        run.stderr
+    );
+    assert!(!none.exists(), "no partial set");
+    // Two specifications with the same file name would share a folder: refused.
+    let run = common::cvgspec(&[
+        "render",
+        &paths[0],
+        &paths[0],
+        "--out",
+        &none.to_string_lossy(),
+    ]);
+    assert_eq!(run.code, 2, "{}", run.stderr);
+}
