@@ -7,7 +7,7 @@ use super::flicker::{self, FlickerFilter};
 use super::markov_flicker::MarkovFlicker;
 use super::noise::{FlickerDesign, RandomDrift};
 use super::scene::{Conditions, Scene, Segment, Stimulus};
-use crate::model::{Coefficients, Inputs, OutputType, Term};
+use crate::model::{Coefficients, Inputs, OperatingPoint, OutputType, Term};
 
 /// Most samples one record may have (2^40: about 3.5 years at 10 kHz).
 pub const MAX_SAMPLES: usize = 1 << 40;
@@ -433,6 +433,18 @@ impl Simulation {
                     .transpose()
                     .map_err(sim_err)?;
             let direction = segment.direction();
+            let sample = |time_s: f64, output: f64, s: &Stimulus, op: &OperatingPoint| Sample {
+                time_s,
+                rate: output * op.rate_per_output,
+                output,
+                true_rate: s.omega[0],
+                table_rate: s.table_rate,
+                temperature_c: s.temperature_c,
+                accel_ms2: s.acceleration[0],
+                segment: index as u32,
+                position: segment.position,
+                direction,
+            };
             let mut i = 0usize;
             while i < *n {
                 let take = chunk.min(n - i);
@@ -444,19 +456,7 @@ impl Simulation {
                 {
                     // the common case in one tight loop: a constant stretch, no output word
                     out.extend(dr[..take].iter().enumerate().map(|(k, random)| {
-                        let output = op.output(*random);
-                        Sample {
-                            time_s: (global + k) as f64 * dt,
-                            rate: output * op.rate_per_output,
-                            output,
-                            true_rate: s.omega[0],
-                            table_rate: s.table_rate,
-                            temperature_c: s.temperature_c,
-                            accel_ms2: s.acceleration[0],
-                            segment: index as u32,
-                            position: segment.position,
-                            direction,
-                        }
+                        sample((global + k) as f64 * dt, op.output(*random), s, op)
                     }));
                     sink(&out).map_err(RunError::Sink)?;
                     i += take;
@@ -504,18 +504,7 @@ impl Simulation {
                             _ => output.round(),
                         };
                     }
-                    out.push(Sample {
-                        time_s,
-                        rate: output * op.rate_per_output,
-                        output,
-                        true_rate: s.omega[0],
-                        table_rate: s.table_rate,
-                        temperature_c: s.temperature_c,
-                        accel_ms2: s.acceleration[0],
-                        segment: index as u32,
-                        position: segment.position,
-                        direction,
-                    });
+                    out.push(sample(time_s, output, &s, &op));
                 }
                 sink(&out).map_err(RunError::Sink)?;
                 i += take;
