@@ -65,8 +65,8 @@ fn rel(a: f64, b: f64) -> f64 {
 /// window sums relative to their second difference (≈ 2.2e-16·√(BLOCK) at worst), far inside 1e-12.
 #[test]
 fn matches_double_double_definition_on_random_data() {
-    // 70 000 samples span several blocks, so both the shared-window path (2n ≤ BLOCK) and the
-    // checkpoint path (n = 16384, 32768) run.
+    // 70 000 samples span several blocks, so second differences within one block (small n) and
+    // across checkpoints (every n ≥ BLOCK, and the block ends of the small ones) both run.
     const { assert!(BLOCK < 70_000 / 4) };
     let rate = mixed(1, 70_000);
     let avar = overlapping_allan_variance(&rate, 1.0, &TauSet::Octave).unwrap();
@@ -76,7 +76,7 @@ fn matches_double_double_definition_on_random_data() {
         assert!(rel(p.avar, r) <= 1e-12, "n {}: {} vs {}", p.n, p.avar, r);
         assert_eq!(p.terms, rate.len() + 1 - 2 * p.n);
     }
-    // cluster sizes that are not block multiples use offset windows
+    // cluster sizes that are not block multiples cross a checkpoint inside a block's range
     let taus = TauSet::Seconds(vec![3.0, 8193.0, 16385.0, 20000.0, 34998.0]);
     let avar = overlapping_allan_variance(&rate, 1.0, &taus).unwrap();
     for p in &avar.points {

@@ -10,17 +10,20 @@
 //! # Numerics
 //! A constant rate does not change σ², so the samples are centred first (on the first sample, then on
 //! the compensated mean of the differences): a bias a million times the noise leaves exact differences,
-//! and a constant record gives exact zeros. Running sums are never carried across the record: the record
-//! is cut into blocks of [`BLOCK`] samples with compensated checkpoint sums at block starts, and every
-//! window sum is rebuilt from its nearest checkpoint, so rounding does not accumulate with M. Memory is
-//! the input plus M / [`BLOCK`] checkpoints (no copy of the record), so 1e8 f32 samples need 400 MB.
+//! and a constant record gives exact zeros. Running sums are never carried across the record: the
+//! prefix sums P(i) = Σ_{j<i} y_j are held as compensated (double-double) checkpoint sums C at the
+//! start of every block of [`BLOCK`] samples plus local sums L from that start, so rounding does not
+//! accumulate with M. Each second difference P(k+2n) − 2P(k+n) + P(k) is formed from the three local
+//! sums and the checkpoints' combination C2 − 2C1 + C0, which is evaluated in double-double once per
+//! block and cluster size (zero when the three points lie in one block).
 //!
 //! # Cost
-//! M operations per τ. Clusters with 2n ≤ [`BLOCK`] share one rebuilt window per block (in cache);
-//! larger ones read two windows far away, shared between octave neighbours (k0 + 2n of one cluster is
-//! k0 + n of the next). Blocks run in parallel with rayon, each thread with its own scratch buffers,
-//! and their partial sums are added in block order, so the result is the same for any number of
-//! threads.
+//! One pass over the record for the checkpoints and one for the local sums (parallel over blocks);
+//! then M second differences per τ, each three loads, three subtractions, a square and an add (four
+//! f64 per AVX register where the CPU has it, else two). Memory: the input plus one f64 per sample for
+//! the local sums (80 MB for 10^7 samples, 800 MB for 10^8), in huge pages where Linux allows.
+//! Blocks run in parallel with rayon and their partial sums are added in block order, so the result
+//! is the same for any number of threads.
 
 use std::fmt;
 
@@ -31,10 +34,8 @@ use super::compensated::CompensatedSum;
 
 /// Samples per block: the unit of work and the checkpoint spacing (a power of two, so octave cluster
 /// sizes of at least one block start their windows on checkpoints; 128 KiB of f64 per window fits
-/// the L2 cache).
+/// the L2 cache; local sums stay within about √BLOCK standard deviations).
 pub const BLOCK: usize = 16384;
-/// Cluster sizes with 2n ≤ this share one rebuilt window per block.
-const SMALL_SPAN: usize = BLOCK;
 /// Cluster sizes evaluated per parallel pass (bounds the memory of per-block partial sums).
 const TAU_BATCH: usize = 64;
 
@@ -195,7 +196,7 @@ pub fn overlapping_allan_variance<T: Sample>(
 ) -> Result<AllanVariance, AllanError> {
     check_record(rate)?;
     let ns = cluster_sizes(rate.len(), tau0, taus)?;
-    let record = Centred::new(rate);
+    let record = BlockSums::new(rate);
     let m = rate.len();
     let mut points = Vec::with_capacity(ns.len());
     for batch in ns.chunks(TAU_BATCH) {
@@ -217,99 +218,84 @@ pub fn overlapping_allan_variance<T: Sample>(
     })
 }
 
-/// A record centred on a constant, with compensated checkpoint sums P(b·BLOCK) = Σ_{i<b·BLOCK} y_i.
-struct Centred<'a, T> {
-    rate: &'a [T],
-    first: f64,
-    offset: f64,
+/// The prefix sums P(i) = Σ_{j<i} y_j (i = 0…M) of the centred record y, held as
+/// P(i) = C(i / BLOCK) + L(i): compensated checkpoint sums C at block starts and local sums L from the
+/// start of each block.
+struct BlockSums {
+    /// L(i) for i = 0…M (zero at every block start).
+    local: Vec<f64>,
+    /// C(b) = Σ_{j < b·BLOCK} y_j as a double-double pair, b = 0…⌈M / BLOCK⌉.
     checkpoints: Vec<(f64, f64)>,
+    /// M.
+    samples: usize,
 }
 
-impl<'a, T: Sample> Centred<'a, T> {
-    fn new(rate: &'a [T]) -> Self {
+impl BlockSums {
+    fn new<T: Sample>(rate: &[T]) -> Self {
+        let m = rate.len();
         let first = rate[0].to_f64();
         // any constant centres the record; the mean keeps the local sums small, and plain block sums
         // are accurate enough for it
         let raw_block_sums: Vec<f64> = rate
-            .chunks(BLOCK)
+            .par_chunks(BLOCK)
             .map(|c| sum4(c.iter().map(|v| v.to_f64() - first)))
             .collect();
-        let offset = super::compensated::sum(raw_block_sums.iter().copied()) / rate.len() as f64;
+        let offset = super::compensated::sum(raw_block_sums.iter().copied()) / m as f64;
         let mut checkpoints = Vec::with_capacity(raw_block_sums.len() + 1);
         let mut acc = CompensatedSum::default();
         checkpoints.push((0.0, 0.0));
         for (b, s) in raw_block_sums.iter().enumerate() {
-            let len = BLOCK.min(rate.len() - b * BLOCK) as f64;
+            let len = BLOCK.min(m - b * BLOCK) as f64;
             acc.add(*s);
             acc.add(-offset * len);
             checkpoints.push(acc.pair());
         }
-        Centred {
-            rate,
-            first,
-            offset,
-            checkpoints,
-        }
-    }
-
-    /// Fills `out[j] = Σ_{i=start}^{start+j−1} y_i` for j = 0…len (so `out.len() == len + 1`).
-    fn local_sums(&self, start: usize, len: usize, out: &mut Vec<f64>) {
-        out.clear();
-        out.resize(len + 1, 0.0);
-        let (first, offset) = (self.first, self.offset);
-        let mut s = 0.0;
-        for (o, v) in out[1..].iter_mut().zip(&self.rate[start..start + len]) {
-            s += (v.to_f64() - first) - offset;
-            *o = s;
-        }
-    }
-
-    /// Two [`Self::local_sums`] in one loop, so the two dependency chains overlap.
-    fn local_sums_pair(
-        &self,
-        (start1, len1, out1): (usize, usize, &mut Vec<f64>),
-        (start2, len2, out2): (usize, usize, &mut Vec<f64>),
-    ) {
-        let common = len1.min(len2);
-        out1.clear();
-        out1.resize(len1 + 1, 0.0);
-        out2.clear();
-        out2.resize(len2 + 1, 0.0);
-        let (first, offset) = (self.first, self.offset);
+        let mut local = huge_page_buffer(m + 1);
         let y = |v: &T| (v.to_f64() - first) - offset;
-        let (mut a, mut b) = (0.0, 0.0);
-        let x1 = &self.rate[start1..start1 + len1];
-        let x2 = &self.rate[start2..start2 + len2];
-        for (((o1, o2), v1), v2) in out1[1..=common]
-            .iter_mut()
-            .zip(&mut out2[1..=common])
-            .zip(&x1[..common])
-            .zip(&x2[..common])
-        {
-            a += y(v1);
-            b += y(v2);
-            *o1 = a;
-            *o2 = b;
-        }
-        for (o, v) in out1[common + 1..].iter_mut().zip(&x1[common..]) {
-            a += y(v);
-            *o = a;
-        }
-        for (o, v) in out2[common + 1..].iter_mut().zip(&x2[common..]) {
-            b += y(v);
-            *o = b;
+        // two blocks per loop, so that two dependency chains are in flight
+        local
+            .par_chunks_mut(2 * BLOCK)
+            .enumerate()
+            .for_each(|(pair, out)| {
+                let start = 2 * pair * BLOCK;
+                let (out1, out2) = out.split_at_mut(BLOCK.min(out.len()));
+                // L(b·BLOCK + j) sums the block's samples before j
+                let samples = |from: usize, out: &[f64]| match out.len() {
+                    0 => &rate[..0],
+                    len => &rate[from..from + len - 1],
+                };
+                let (x1, x2) = (samples(start, out1), samples(start + BLOCK, out2));
+                let (mut a, mut b) = (0.0, 0.0);
+                let common = x2.len();
+                for (((o1, o2), v1), v2) in out1[1..=common]
+                    .iter_mut()
+                    .zip(out2.iter_mut().skip(1))
+                    .zip(&x1[..common])
+                    .zip(x2)
+                {
+                    a += y(v1);
+                    b += y(v2);
+                    *o1 = a;
+                    *o2 = b;
+                }
+                for (o, v) in out1[common + 1..].iter_mut().zip(&x1[common..]) {
+                    a += y(v);
+                    *o = a;
+                }
+            });
+        BlockSums {
+            local,
+            checkpoints,
+            samples: m,
         }
     }
 
     /// Σ_k (S_B − S_A)² for each cluster size of `ns`, over k = 0…M−2n.
     fn sums_of_squared_differences(&self, ns: &[usize]) -> Vec<f64> {
-        let m = self.rate.len();
-        let blocks = m.div_ceil(BLOCK);
+        let blocks = self.samples.div_ceil(BLOCK);
         let partials: Vec<Vec<f64>> = (0..blocks)
             .into_par_iter()
-            .map_init(Scratch::default, |scratch, b| {
-                self.block_sums(b, ns, scratch)
-            })
+            .map(|b| ns.iter().map(|&n| self.block_sum(b, n)).collect())
             .collect();
         (0..ns.len())
             .map(|t| {
@@ -322,108 +308,83 @@ impl<'a, T: Sample> Centred<'a, T> {
             .collect()
     }
 
-    /// The contributions of the second differences starting in block `b`.
-    fn block_sums(&self, b: usize, ns: &[usize], scratch: &mut Scratch) -> Vec<f64> {
-        let Scratch { q, sums } = scratch;
-        let m = self.rate.len();
-        let k0 = b * BLOCK;
-        let mut out = vec![0.0; ns.len()];
-        let count = |n: usize| (m + 1 - 2 * n).saturating_sub(k0).min(BLOCK);
-        // small clusters: one local prefix sum from k0 serves all of them, offsets cancel exactly
-        let small_max = ns
-            .iter()
-            .copied()
-            .filter(|&n| 2 * n <= SMALL_SPAN && count(n) > 0)
-            .max();
-        // the local sums from k0 serve every cluster: the whole buffer for the small ones, its first
-        // BLOCK + 1 entries as the window at k0 of the large ones
-        let reach = small_max.map_or(0, |n| 2 * n);
-        self.local_sums(k0, (BLOCK - 1 + reach).min(m - k0), q);
-        // the large clusters' windows at k0 + n and k0 + 2n, each rebuilt once from its checkpoint
-        // (octave clusters share them: k0 + 2n of one is k0 + n of the next)
-        let mut wanted: Vec<(usize, usize)> = Vec::new();
-        for &n in ns {
-            let c = count(n);
-            if 2 * n > SMALL_SPAN && c > 0 {
-                for s in [k0 + n, k0 + 2 * n] {
-                    wanted.push((s / BLOCK, s % BLOCK + c - 1));
-                }
-            }
-        }
-        wanted.sort_unstable();
-        let mut windows: Vec<(usize, usize)> = Vec::with_capacity(wanted.len());
-        for (cb, len) in wanted {
-            match windows.last_mut() {
-                Some(last) if last.0 == cb => last.1 = last.1.max(len),
-                _ => windows.push((cb, len)),
-            }
-        }
-        if sums.len() < windows.len() {
-            sums.resize_with(windows.len(), Vec::new);
-        }
-        for (pair, out_pair) in windows.chunks(2).zip(sums[..windows.len()].chunks_mut(2)) {
-            match (pair, out_pair) {
-                ([(c1, l1), (c2, l2)], [o1, o2]) => {
-                    self.local_sums_pair((c1 * BLOCK, *l1, o1), (c2 * BLOCK, *l2, o2))
-                }
-                ([(c1, l1)], [o1]) => self.local_sums(c1 * BLOCK, *l1, o1),
-                _ => unreachable!("chunks of equal-length slices pair up"),
-            }
-        }
-        let window = |s: usize| {
-            let cb = s / BLOCK;
-            let i = windows.partition_point(|w| w.0 < cb);
-            (&sums[i][s % BLOCK..], self.checkpoints[cb])
-        };
-        for (slot, &n) in out.iter_mut().zip(ns) {
-            let c = count(n);
-            if c == 0 {
-                continue;
-            }
-            *slot = if 2 * n <= SMALL_SPAN {
-                sum_sq(&q[..c], &q[n..n + c], &q[2 * n..2 * n + c], 0.0)
+    /// The contribution of the second differences of cluster size `n` starting in block `b`:
+    /// Σ_j (P(s2 + j) − 2 P(s1 + j) + P(s0 + j))² with s0 = b·BLOCK, s1 = s0 + n, s2 = s0 + 2n. The
+    /// range of j is cut where s1 + j or s2 + j enters a new block, so that in each piece the three
+    /// checkpoints are constant and their combination C2 − 2C1 + C0 is one double-double constant.
+    fn block_sum(&self, b: usize, n: usize) -> f64 {
+        let s0 = b * BLOCK;
+        let count = (self.samples + 1 - 2 * n).saturating_sub(s0).min(BLOCK);
+        let starts = [s0, s0 + n, s0 + 2 * n];
+        let mut total = 0.0;
+        let mut j = 0;
+        while j < count {
+            let end = starts
+                .iter()
+                .map(|&s| j + BLOCK - (s + j) % BLOCK)
+                .fold(count, usize::min);
+            let [b0, b1, b2] = starts.map(|s| (s + j) / BLOCK);
+            // within one block the checkpoints cancel exactly
+            let k = if b0 == b1 && b1 == b2 {
+                0.0
             } else {
-                // P(s + j) = C(s / BLOCK) + w(s mod BLOCK + j)
-                let (w1, c1) = window(k0 + n);
-                let (w2, c2) = window(k0 + 2 * n);
-                // C2 − 2C1 + C0 in double-double
-                let mut cc = CompensatedSum::default();
-                for (v, f) in [c2, c1, self.checkpoints[b]].iter().zip([1.0, -2.0, 1.0]) {
-                    cc.add(f * v.0);
-                    cc.add(f * v.1);
+                let mut k = CompensatedSum::default();
+                for (b, f) in [b2, b1, b0].into_iter().zip([1.0, -2.0, 1.0]) {
+                    let (hi, lo) = self.checkpoints[b];
+                    k.add(f * hi);
+                    k.add(f * lo);
                 }
-                sum_sq(&q[..c], &w1[..c], &w2[..c], cc.value())
+                k.value()
             };
+            let [w0, w1, w2] = starts.map(|s| &self.local[s + j..s + end]);
+            total += sum_sq(w0, w1, w2, k);
+            j = end;
         }
-        out
+        total
     }
 }
 
-/// Per-thread buffers of local sums, reused from block to block (no allocation in the hot loop).
-#[derive(Default)]
-struct Scratch {
-    q: Vec<f64>,
-    sums: Vec<Vec<f64>>,
-}
-
-/// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², eight accumulators in a fixed order (vectorizable,
-/// enough independent chains to hide the add latency; deterministic).
-#[inline]
+/// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², with element j added into accumulator j mod 8 and the
+/// eight accumulators summed in order at the end (enough independent chains to hide the add latency;
+/// deterministic). A zero `k` is not added (x + 0 = x but for the sign of zero, which the square
+/// drops), which saves one add in five. On x86-64 CPUs with AVX the same operations run in the same
+/// order on four-wide registers (no fused multiply-add), so the result is bit-identical on every CPU.
 fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
-    const LANES: usize = 8;
-    let mut acc = [0.0f64; LANES];
-    let c0 = w0.chunks_exact(LANES);
-    let c1 = w1.chunks_exact(LANES);
-    let c2 = w2.chunks_exact(LANES);
-    let (r0, r1, r2) = (c0.remainder(), c1.remainder(), c2.remainder());
-    for ((a, b), c) in c0.zip(c1).zip(c2) {
-        for l in 0..LANES {
-            let d = k + ((c[l] - b[l]) - (b[l] - a[l]));
-            acc[l] += d * d;
-        }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX (checked just above), the only requirement of `avx::sum_sq`.
+        return unsafe {
+            if k == 0.0 {
+                avx::sum_sq::<false>(w0, w1, w2, k)
+            } else {
+                avx::sum_sq::<true>(w0, w1, w2, k)
+            }
+        };
     }
-    for ((a, b), c) in r0.iter().zip(r1).zip(r2) {
-        let d = k + ((c - b) - (b - a));
+    if k == 0.0 {
+        sum_sq_portable::<false>(w0, w1, w2, k)
+    } else {
+        sum_sq_portable::<true>(w0, w1, w2, k)
+    }
+}
+
+const LANES: usize = 8;
+
+/// The second difference (w2 − w1) − (w1 − w0), plus `k` when `ADD_K`.
+#[inline(always)]
+fn second_difference<const ADD_K: bool>(w0: f64, w1: f64, w2: f64, k: f64) -> f64 {
+    let d = (w2 - w1) - (w1 - w0);
+    if ADD_K { k + d } else { d }
+}
+
+/// The last `len mod 8` terms into accumulator 0, then the accumulators in order, compensated.
+fn finish<const ADD_K: bool>(
+    mut acc: [f64; LANES],
+    (w0, w1, w2): (&[f64], &[f64], &[f64]),
+    k: f64,
+) -> f64 {
+    for ((a, b), c) in w0.iter().zip(w1).zip(w2) {
+        let d = second_difference::<ADD_K>(*a, *b, *c, k);
         acc[0] += d * d;
     }
     let mut total = CompensatedSum::default();
@@ -431,6 +392,97 @@ fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
         total.add(a);
     }
     total.value()
+}
+
+/// Splits three windows at the largest common multiple of eight: (whole chunks, remainders).
+#[allow(clippy::type_complexity)]
+fn chunks<'a>(
+    w0: &'a [f64],
+    w1: &'a [f64],
+    w2: &'a [f64],
+) -> (
+    (&'a [[f64; LANES]], &'a [[f64; LANES]], &'a [[f64; LANES]]),
+    (&'a [f64], &'a [f64], &'a [f64]),
+) {
+    let len = w0.len().min(w1.len()).min(w2.len());
+    let whole = len - len % LANES;
+    (
+        (
+            w0[..whole].as_chunks().0,
+            w1[..whole].as_chunks().0,
+            w2[..whole].as_chunks().0,
+        ),
+        (&w0[whole..len], &w1[whole..len], &w2[whole..len]),
+    )
+}
+
+fn sum_sq_portable<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
+    let ((c0, c1, c2), rest) = chunks(w0, w1, w2);
+    let mut acc = [0.0f64; LANES];
+    for ((a, b), c) in c0.iter().zip(c1).zip(c2) {
+        for l in 0..LANES {
+            let d = second_difference::<ADD_K>(a[l], b[l], c[l], k);
+            acc[l] += d * d;
+        }
+    }
+    finish::<ADD_K>(acc, rest, k)
+}
+
+/// [`sum_sq`] on AVX registers: accumulators 0–3 in one register, 4–7 in another.
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    use super::{LANES, chunks, finish};
+    use std::arch::x86_64::{
+        __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd,
+        _mm256_storeu_pd, _mm256_sub_pd,
+    };
+
+    #[target_feature(enable = "avx")]
+    pub(super) fn sum_sq<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
+        let ((c0, c1, c2), rest) = chunks(w0, w1, w2);
+        let kv = _mm256_set1_pd(k);
+        let mut acc = [_mm256_setzero_pd(); 2];
+        for ((a, b), c) in c0.iter().zip(c1).zip(c2) {
+            for (h, acc) in acc.iter_mut().enumerate() {
+                // SAFETY: each chunk holds eight f64, so the four at 4·h are in bounds; an
+                // unaligned load has no other requirement.
+                let [a, b, c]: [__m256d; 3] =
+                    [a, b, c].map(|w| unsafe { _mm256_loadu_pd(w.as_ptr().add(4 * h)) });
+                let d = _mm256_sub_pd(_mm256_sub_pd(c, b), _mm256_sub_pd(b, a));
+                let d = if ADD_K { _mm256_add_pd(kv, d) } else { d };
+                *acc = _mm256_add_pd(*acc, _mm256_mul_pd(d, d));
+            }
+        }
+        let mut out = [0.0f64; LANES];
+        for (h, acc) in acc.iter().enumerate() {
+            // SAFETY: `out` holds eight f64, so the four at 4·h are in bounds.
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(4 * h), *acc) };
+        }
+        finish::<ADD_K>(out, rest, k)
+    }
+}
+
+/// A zeroed buffer of `len` f64 that the kernel may back with 2 MiB pages: the pages are not touched
+/// before the advice, so the first writes fault once per 2 MiB instead of once per 4 KiB (for 10^7
+/// samples, 40 faults instead of 20 000, which cost more than a fifth of the run otherwise).
+fn huge_page_buffer(len: usize) -> Vec<f64> {
+    // a zeroed f64 vector comes from a zeroed allocation: no page is written here
+    let buffer = vec![0.0; len];
+    #[cfg(target_os = "linux")]
+    {
+        const PAGE: usize = 4096;
+        let start = buffer.as_ptr() as usize;
+        let end = start + std::mem::size_of_val(buffer.as_slice());
+        let first = start.next_multiple_of(PAGE);
+        if end > first + (2 << 20) {
+            let pages = (end - first) / PAGE * PAGE;
+            // SAFETY: [first, first + pages) is page-aligned and inside `buffer`'s allocation;
+            // MADV_HUGEPAGE changes only how the kernel backs those pages, never their contents, and
+            // its failure (no transparent huge pages) leaves ordinary pages.
+            unsafe { libc::madvise(first as *mut libc::c_void, pages, libc::MADV_HUGEPAGE) };
+        }
+    }
+    buffer
 }
 
 /// A plain sum with four accumulators (vectorizable; error ~ε·√(len/4) relative).
@@ -455,6 +507,45 @@ mod tests {
         );
         assert_eq!(max_cluster_size(20), 9);
         assert_eq!(max_cluster_size(21), 9); // n < 10
+    }
+
+    /// The AVX loop performs the portable loop's operations in its order: equal bits, on windows
+    /// whose length is not a multiple of the eight lanes, with and without the constant.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx_and_portable_sums_are_bit_identical() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let w: Vec<f64> = (0..3 * 1003).map(|_| 100.0 * next()).collect();
+        let (w0, rest) = w.split_at(1003);
+        let (w1, w2) = rest.split_at(1003);
+        for len in [0, 1, 7, 8, 9, 1003] {
+            for k in [0.0, 3.25e-3] {
+                let (a, b, c) = (&w0[..len], &w1[..len], &w2[..len]);
+                // SAFETY: AVX is present (checked above).
+                let fast = unsafe {
+                    if k == 0.0 {
+                        avx::sum_sq::<false>(a, b, c, k)
+                    } else {
+                        avx::sum_sq::<true>(a, b, c, k)
+                    }
+                };
+                let portable = if k == 0.0 {
+                    sum_sq_portable::<false>(a, b, c, k)
+                } else {
+                    sum_sq_portable::<true>(a, b, c, k)
+                };
+                assert_eq!(fast.to_bits(), portable.to_bits(), "len {len}, k {k}");
+            }
+        }
     }
 
     #[test]
