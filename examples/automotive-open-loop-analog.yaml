@@ -209,7 +209,11 @@ requirements:
       rate_random_walk:
         limit: 50 (deg/h)/sqrt(h)
       ramp:
-        limit: 5 (deg/h)/h
+        applicable: false
+        reason: >-
+          Not stated: with K at its limit, rate random walk hides a ramp of 5 (deg/h)/h at every cluster
+          time of the 8 h drift run, so 12.11 could not verify it (cvgspec check --simulate found
+          devices at twice such a limit passing); slow drift is bounded by the bias trend of 5.3.3.1.1.
       quantization:
         applicable: false
         reason: The output is an analog voltage; there is no quantization in the gyro.
@@ -716,8 +720,6 @@ tests:
       bias_instability:
         classes: [sample]
       rate_random_walk:
-        classes: [qualification]
-      ramp:
         classes: [qualification]
     setup:
       axis: ira

@@ -229,7 +229,11 @@ requirements:
         # resolve it (r = 3.0), so the limit is what the 12.11 run can verify.
         limit: 0.002 (deg/h)/sqrt(h)
       ramp:
-        limit: 0.0002 (deg/h)/h
+        applicable: false
+        reason: >-
+          Not stated: with K at its limit, rate random walk hides a ramp of 0.0002 (deg/h)/h at every cluster
+          time of the 100 h drift run, so 12.11 could not verify it (cvgspec check --simulate found
+          devices at twice such a limit passing); slow drift is bounded by the bias trend of 5.3.3.1.1.
       quantization:
         limit: 0.2 arcsec
       markov:
@@ -763,8 +767,6 @@ tests:
       bias_instability:
         classes: [acceptance]
       rate_random_walk:
-        classes: [qualification]
-      ramp:
         classes: [qualification]
     setup:
       axis: ira

@@ -15,8 +15,11 @@
 #   22.5 °C (±3.1 °/h) and run-to-run repeatability 3 °/h (1σ);
 # - the Allan-variance minimum (bias instability 0.8 °/h) of a MEMS gyro sits near τ ≈ 100–500 s; a
 #   12 h static record gives ≥ 80 independent clusters at 500 s (≈ 8 % ADEV confidence);
-# - quantization: one LSB per 0.5 ms sample is 0.25 °/h × 0.5 ms = 1.25e-4″, Q = LSB/√12 ≈ 3.6e-5″,
-#   far below the 0.05″ limit, which is set by the ASIC's ΣΔ rate loop rather than by the word;
+# - quantization: one LSB per 0.5 ms sample is 0.25 °/h × 0.5 ms = 1.25e-4″, Q = LSB/√12 ≈ 3.6e-5″;
+#   the ASIC's ΣΔ rate loop adds about 0.05″, which angle random walk hides wherever 3Q²/τ² < N²/τ,
+#   i.e. above τ = 3Q²/N² ≈ 0.1 ms, so no Q limit is stated (the drift test could not verify it);
+# - rate ramp: with K = 3 (°/h)/√h, R²τ²/2 stays below K²τ/3 up to τ = 2K²/(3R²) = 24 h for
+#   R = 0.5 (°/h)/h, beyond what the 12 h run reaches, so no R limit is stated either;
 # - sense-mode Q of 20 000 at 21.5 kHz gives a ring-down time constant Q/(π f) ≈ 0.30 s, above the
 #   0.2 s run-down requirement.
 document:
@@ -210,9 +213,18 @@ requirements:
       rate_random_walk:
         limit: 3 (deg/h)/sqrt(h)
       ramp:
-        limit: 0.5 (deg/h)/h
+        applicable: false
+        reason: >-
+          Not stated: with K at its limit, rate random walk hides a ramp of 0.5 (deg/h)/h at every cluster
+          time of the 12 h drift run, so 12.11 could not verify it (cvgspec check --simulate found
+          devices at twice such a limit passing); slow drift is bounded by the bias trend of 5.3.3.1.1.
       quantization:
-        limit: 0.05 arcsec
+        applicable: false
+        reason: >-
+          Not stated: the ΣΔ loop's quantization noise of about 0.05 arcsec lies under the angle random
+          walk of 0.15 deg/sqrt(h) at every cluster time above 0.1 ms, so no drift run sampled at
+          100 Hz (or at the 2000 Hz word rate) could verify it; the word's own quantization is far
+          smaller (see the header).
       markov:
         applicable: false
         reason: No correlated noise term is specified; the Allan-variance fit uses N, B, K, R and Q only.
@@ -727,8 +739,6 @@ tests:
       bias_instability:
         classes: [acceptance]
       rate_random_walk:
-        classes: [qualification]
-      ramp:
         classes: [qualification]
     setup:
       axis: ira

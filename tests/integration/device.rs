@@ -71,7 +71,8 @@ fn stated() -> [Stated; 3] {
             n: 0.15 * DEG / 60.0,
             b: 0.8 * DEG / HOUR,
             k: 3.0 * DEG / HOUR / 60.0,
-            q: 0.05 * DEG / HOUR,
+            // the example states no Q (angle random walk hides it at every cluster time)
+            q: 0.0,
             alpha: 1000e-6,
         },
     ]

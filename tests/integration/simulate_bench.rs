@@ -259,22 +259,55 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials: none is an error. N, linearity and misalignment
-/// resolve in every example (r at its floor of 1.22); K, read only in the last octaves of each
+/// The examples' simulated findings at 100 trials: none is an error. N, Q, linearity and
+/// misalignment resolve in every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
 /// analytic `testability/drift-record-length` rule also raises.
 #[test]
 fn the_examples_on_the_bench() {
-    let expected: [(&str, &[&str]); 3] = [
-        ("examples/automotive-open-loop-analog.yaml", &[]),
-        ("examples/navigation-hrg-whole-angle.yaml", &[]),
-        ("examples/tactical-mems-digital.yaml", &[]),
+    // (example, the requirements on the bench, those found unresolvable); only the navigation
+    // example states Q (its HRG's Q dominates below 3Q²/N² ≈ 33 s)
+    let expected: [(&str, &[&str], &[&str]); 3] = [
+        (
+            "examples/automotive-open-loop-analog.yaml",
+            &[
+                "5.3.3.2.a",
+                "5.3.3.2.b",
+                "5.3.3.2.c",
+                "5.3.2.1.1",
+                "5.3.4.1",
+            ],
+            &[],
+        ),
+        (
+            "examples/navigation-hrg-whole-angle.yaml",
+            &[
+                "5.3.3.2.a",
+                "5.3.3.2.b",
+                "5.3.3.2.c",
+                "5.3.3.2.e",
+                "5.3.2.1.1",
+                "5.3.4.1",
+            ],
+            &[],
+        ),
+        (
+            "examples/tactical-mems-digital.yaml",
+            &[
+                "5.3.3.2.a",
+                "5.3.3.2.b",
+                "5.3.3.2.c",
+                "5.3.2.1.1",
+                "5.3.4.1",
+            ],
+            &[],
+        ),
     ];
     assert_eq!(
         examples().iter().map(|p| rel(p)).collect::<Vec<_>>(),
         expected.iter().map(|e| e.0).collect::<Vec<_>>()
     );
-    for (path, errors) in expected {
+    for (path, benched, errors) in expected {
         let report = simulate::bench(
             &load(path),
             Settings {
@@ -283,17 +316,7 @@ fn the_examples_on_the_bench() {
             },
         );
         let simulated: Vec<&str> = report.results.iter().map(|r| r.requirement).collect();
-        assert_eq!(
-            simulated,
-            [
-                "5.3.3.2.a",
-                "5.3.3.2.b",
-                "5.3.3.2.c",
-                "5.3.2.1.1",
-                "5.3.4.1"
-            ],
-            "{path}"
-        );
+        assert_eq!(simulated, benched, "{path}");
         let mut found: Vec<&str> = report
             .diagnostics
             .iter()
@@ -304,7 +327,7 @@ fn the_examples_on_the_bench() {
         found.sort_unstable();
         assert_eq!(found, errors, "{path}");
         for r in &report.results {
-            if ["5.3.3.2.a", "5.3.2.1.1", "5.3.4.1"].contains(&r.requirement) {
+            if ["5.3.3.2.a", "5.3.3.2.e", "5.3.2.1.1", "5.3.4.1"].contains(&r.requirement) {
                 assert!(
                     r.resolution_factor.is_some_and(|r| r <= 1.25),
                     "{path}: {r:?}"
@@ -344,4 +367,62 @@ fn a_run_too_long_to_simulate_is_listed_not_run() {
         n.reason
     );
     assert!(report.results.iter().all(|r| r.requirement != "5.3.4.1"));
+}
+
+/// R and Q are read where each dominates the Allan variance; a record where neither ever dominates
+/// cannot verify them.
+#[test]
+fn ramp_and_quantization_are_resolved_only_where_they_dominate() {
+    let settings = Settings {
+        trials: 100,
+        ..Settings::default()
+    };
+    let resolved = simulate::bench(
+        &load("tests/integration/fixtures/simulate/ramp-quantization-resolved.yaml"),
+        settings,
+    );
+    assert!(
+        resolved.diagnostics.is_empty(),
+        "{:?}",
+        resolved.diagnostics
+    );
+    for clause in ["5.3.3.2.d", "5.3.3.2.e"] {
+        let r = resolved
+            .results
+            .iter()
+            .find(|r| r.requirement == clause)
+            .unwrap_or_else(|| panic!("{clause} on the bench"));
+        // Each coefficient's own region spans several octaves: the estimates fall within a few %
+        // of the truth, so p is 1 at 0.5 and 0 at 2 (not a borderline probability).
+        assert!(r.resolution_factor.unwrap() <= 1.25, "{r:?}");
+        assert!(r.pass_probability[0] >= 0.95 && r.pass_probability[3] <= 0.05);
+    }
+    let hidden = simulate::bench(
+        &load("tests/integration/fixtures/simulate/ramp-quantization-hidden.yaml"),
+        settings,
+    );
+    for (clause, line) in [("5.3.3.2.d", 19), ("5.3.3.2.e", 21)] {
+        let r = hidden
+            .results
+            .iter()
+            .find(|r| r.requirement == clause)
+            .unwrap_or_else(|| panic!("{clause} on the bench"));
+        // The fitted coefficient hardly depends on the true one: a device at twice the limit passes
+        // about a third of the time (standard error 0.05), far above the 5 % a verdict needs.
+        assert!(r.resolution_factor.is_none(), "{r:?}");
+        assert!(r.pass_probability[3] > 0.15, "{r:?}");
+        let d = hidden
+            .diagnostics
+            .iter()
+            .find(|d| d.clauses.first().map(String::as_str) == Some(clause))
+            .unwrap_or_else(|| panic!("a finding for {clause}"));
+        assert_eq!(d.code, simulate::CODE);
+        assert_eq!(d.severity, cvgspec::diagnostic::Severity::Error);
+        assert_eq!(d.location.map(|l| l.line), Some(line));
+        assert!(
+            d.message.contains("resolution factor r > 2"),
+            "{}",
+            d.message
+        );
+    }
 }

@@ -1,15 +1,17 @@
-//! The 12.11 drift run on the bench: N, B and K of 5.3.3.2.a–c through the static run of 12.11.3.1
-//! with the document's record length, orientation and latitude, reduced by the overlapping Allan
-//! variance and its coefficient fit (12.11.4.1.2 b), `analysis::allan_fit`). The device has every
-//! stated limit (the bias and the other noise terms too); the coefficient under test is f × its limit.
+//! The 12.11 drift run on the bench: N, B, K, R and Q of 5.3.3.2.a–e through the static run of
+//! 12.11.3.1 with the document's record length, orientation and latitude, reduced by the overlapping
+//! Allan variance and its coefficient fit (12.11.4.1.2 b), `analysis::allan_fit`). The device has
+//! every stated limit (the bias and the other noise terms too); the coefficient under test is f × its
+//! limit.
 //!
 //! Reduction: a record of more than [`MAX_SAMPLES`] samples is simulated at D·τ0 (D a power of
 //! two) and the fit reads the octave cluster times from D·τ0 up. This is exact for N and Q (white
 //! rate and white angle noise at D·τ0 are the D-sample means of those at τ0) and for R, and holds for
 //! B and K at every τ ≫ D·τ0 where they matter. What it loses is the cluster times below D·τ0, so D
 //! stops growing once D·τ0 would pass an eighth of the τ where angle random walk stops dominating
-//! (three octaves of white-noise region stay for the fit to read N from), unless the record would
-//! then exceed [`HARD_CAP`] samples.
+//! (three octaves of white-noise region stay for the fit to read N from) or, when Q is stated and
+//! dominates at the stated interval, an eighth of the τ below which it dominates, unless the record
+//! would then exceed [`HARD_CAP`] samples.
 
 use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
 use crate::analysis::allan::{TauSet, overlapping_allan_variance};
@@ -48,6 +50,29 @@ fn white_region(c: &Coefficients) -> f64 {
     tau
 }
 
+/// The cluster time below which quantization noise dominates the Allan variance of the device: where
+/// 3Q²/τ² meets N²/τ (τ = 3Q²/N²), the flicker floor (τ = √3·Q / 0.664·B) or K²τ/3
+/// (τ = (9Q²/K²)^⅓) (12.11.4.1.2 b)), the nearest; unbounded when Q is the only term, zero without Q.
+/// When it lies below the stated sample interval, no cluster time of the record shows Q.
+fn quantization_region(c: &Coefficients) -> f64 {
+    let noise = &c.noise;
+    if noise.q == 0.0 {
+        return 0.0;
+    }
+    let q2 = noise.q * noise.q;
+    let mut tau = f64::INFINITY;
+    if noise.n > 0.0 {
+        tau = tau.min(3.0 * q2 / (noise.n * noise.n));
+    }
+    if noise.b > 0.0 {
+        tau = tau.min(3f64.sqrt() * noise.q / (0.664 * noise.b));
+    }
+    if noise.k > 0.0 {
+        tau = tau.min((9.0 * q2 / (noise.k * noise.k)).cbrt());
+    }
+    tau
+}
+
 const PROCEDURE: &str = "12.11";
 
 /// The coefficients 12.11.4.1.2 b) fits and a bench verifies: clause, symbol, stream family, and
@@ -61,7 +86,7 @@ struct Coefficient {
     read: fn(&DriftCoefficients) -> f64,
 }
 
-const COEFFICIENTS: [Coefficient; 3] = [
+const COEFFICIENTS: [Coefficient; 5] = [
     Coefficient {
         clause: "5.3.3.2.a",
         symbol: "N",
@@ -85,6 +110,22 @@ const COEFFICIENTS: [Coefficient; 3] = [
         family: 2,
         scale: |c, f| c.noise.k *= f,
         read: |d| d.k,
+    },
+    Coefficient {
+        clause: "5.3.3.2.d",
+        symbol: "R",
+        clauses: &["5.3.3.2.d", "12.11.3.1", "12.11.4.1.2"],
+        family: 13,
+        scale: |c, f| c.noise.r *= f,
+        read: |d| d.r,
+    },
+    Coefficient {
+        clause: "5.3.3.2.e",
+        symbol: "Q",
+        clauses: &["5.3.3.2.e", "12.11.3.1", "12.11.4.1.2"],
+        family: 14,
+        scale: |c, f| c.noise.q *= f,
+        read: |d| d.q,
     },
 ];
 
@@ -115,7 +156,16 @@ impl DriftRun {
             )));
         }
         let params = SceneParameters::from_spec(spec)?;
-        let keep = white_region(&Device::from_spec(spec, tau0)?.coefficients) / 8.0;
+        let stated_device = Device::from_spec(spec, tau0)?.coefficients;
+        // the region N is read in keeps three octaves, and so does the region Q is read in where the
+        // stated interval shows any of it
+        let q_region = quantization_region(&stated_device);
+        let region = if q_region > tau0 {
+            q_region.min(white_region(&stated_device))
+        } else {
+            white_region(&stated_device)
+        };
+        let keep = region / 8.0;
         let mut d = 1.0f64;
         while stated / d > MAX_SAMPLES as f64 && (2.0 * d * tau0 <= keep || stated / d > HARD_CAP) {
             d *= 2.0;
