@@ -426,3 +426,54 @@ fn ramp_and_quantization_are_resolved_only_where_they_dominate() {
         );
     }
 }
+
+/// Every limit an example states and verifies through the 12.9, 12.11 or 12.12 series is either on
+/// the bench or listed as not simulated with its reason.
+#[test]
+fn every_verified_limit_is_simulated_or_listed_with_a_reason() {
+    use cvgspec::spec::BlankValue;
+    use cvgspec::trace::{self, Status};
+    for path in examples() {
+        let path = rel(&path);
+        let spec = load(&path);
+        let report = simulate::bench(
+            &spec,
+            Settings {
+                trials: 2,
+                ..Settings::default()
+            },
+        );
+        let accounted: Vec<&str> = report
+            .results
+            .iter()
+            .map(|r| r.requirement)
+            .chain(report.not_simulated.iter().map(|n| n.requirement))
+            .collect();
+        let (entries, _) = trace::trace(&spec);
+        for e in entries {
+            let data = e.procedures.iter().any(|p| {
+                ["12.9", "12.11", "12.12"]
+                    .iter()
+                    .any(|d| p == d || p.starts_with(&format!("{d}.")))
+            });
+            let limit = spec.values.iter().any(|f| {
+                f.clause.id == e.requirement
+                    && matches!(f.value, BlankValue::Quantity(_) | BlankValue::Tolerance(_))
+            });
+            if e.status == Status::Verified && data && limit {
+                assert!(
+                    accounted.contains(&e.requirement.as_str()),
+                    "{path}: {} is neither simulated nor listed",
+                    e.requirement
+                );
+            }
+        }
+        assert!(report.not_simulated.iter().all(|n| !n.reason.is_empty()));
+        let hysteresis = report
+            .not_simulated
+            .iter()
+            .find(|n| n.requirement == "5.3.2.1.5")
+            .expect("every example states a scale factor hysteresis");
+        assert!(hysteresis.reason.contains("hysteresis"), "{hysteresis:?}");
+    }
+}

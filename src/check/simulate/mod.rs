@@ -15,6 +15,7 @@
 //! their count of passes is kept, which is the same for any number of threads.
 
 mod alignment;
+mod coverage;
 mod drift;
 mod resolution;
 mod scale_factor;
@@ -375,6 +376,14 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
             }),
         }
     }
+    let benched: Vec<&str> = out
+        .results
+        .iter()
+        .map(|r| r.requirement)
+        .chain(out.not_simulated.iter().map(|n| n.requirement))
+        .collect();
+    let uncovered = coverage::uncovered(spec, &trace, &benched);
+    out.not_simulated.extend(uncovered);
     out
 }
 
