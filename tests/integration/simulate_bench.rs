@@ -259,8 +259,8 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials: none is an error. N, Q, linearity and
-/// misalignment resolve in every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
+/// The examples' simulated findings at 100 trials: none is an error. N, Q, linearity,
+/// misalignment and turn-on time resolve in every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
 /// analytic `testability/drift-record-length` rule also raises.
 #[test]
@@ -276,6 +276,7 @@ fn the_examples_on_the_bench() {
                 "5.3.3.2.c",
                 "5.3.2.1.1",
                 "5.3.4.1",
+                "5.3.6.1",
             ],
             &[],
         ),
@@ -288,6 +289,7 @@ fn the_examples_on_the_bench() {
                 "5.3.3.2.e",
                 "5.3.2.1.1",
                 "5.3.4.1",
+                "5.3.6.1",
             ],
             &[],
         ),
@@ -299,6 +301,7 @@ fn the_examples_on_the_bench() {
                 "5.3.3.2.c",
                 "5.3.2.1.1",
                 "5.3.4.1",
+                "5.3.6.1",
             ],
             &[],
         ),
@@ -327,7 +330,9 @@ fn the_examples_on_the_bench() {
         found.sort_unstable();
         assert_eq!(found, errors, "{path}");
         for r in &report.results {
-            if ["5.3.3.2.a", "5.3.3.2.e", "5.3.2.1.1", "5.3.4.1"].contains(&r.requirement) {
+            if ["5.3.3.2.a", "5.3.3.2.e", "5.3.2.1.1", "5.3.4.1", "5.3.6.1"]
+                .contains(&r.requirement)
+            {
                 assert!(
                     r.resolution_factor.is_some_and(|r| r <= 1.25),
                     "{path}: {r:?}"
@@ -476,4 +481,49 @@ fn every_verified_limit_is_simulated_or_listed_with_a_reason() {
             .expect("every example states a scale factor hysteresis");
         assert!(hysteresis.reason.contains("hysteresis"), "{hysteresis:?}");
     }
+}
+
+/// The turn-on time is resolved when 12.5.4 reads the indicated rate to the accuracy of 5.3.6.1, and
+/// not when its tolerance is ten times wider: a transient from ten times the accuracy is then inside
+/// the tolerance within a tenth of a reading.
+#[test]
+fn turn_on_time_is_resolved_with_the_stated_tolerance_only() {
+    let settings = Settings {
+        trials: 100,
+        ..Settings::default()
+    };
+    let good = simulate::bench(
+        &load("tests/integration/fixtures/simulate/turn-on.yaml"),
+        settings,
+    );
+    assert!(good.diagnostics.is_empty(), "{:?}", good.diagnostics);
+    let r = good
+        .results
+        .iter()
+        .find(|r| r.requirement == "5.3.6.1")
+        .expect("the turn-on time on the bench");
+    // the readings' noise (N at 2000 Hz over 0.05 s: 0.011 deg/s) is 1 % of the tolerance, so
+    // the estimate is the noise-free one: p = 1 at 0.5 and 0.8, 0 at 1.25 and 2
+    assert_eq!(r.pass_probability, [1.0, 1.0, 0.0, 0.0], "{r:?}");
+    let loose = simulate::bench(
+        &load("tests/integration/fixtures/simulate/turn-on-loose-tolerance.yaml"),
+        settings,
+    );
+    let r = loose
+        .results
+        .iter()
+        .find(|r| r.requirement == "5.3.6.1")
+        .unwrap();
+    assert!(r.resolution_factor.is_none(), "{r:?}");
+    assert_eq!(r.pass_probability[3], 1.0, "{r:?}");
+    let d = &loose.diagnostics[0];
+    assert_eq!(d.code, simulate::CODE);
+    assert_eq!(d.clauses, ["5.3.6.1", "12.5.3", "12.5.4"]);
+    assert_eq!(d.location.map(|l| l.line), Some(20));
+    assert!(
+        d.related
+            .iter()
+            .any(|r| r.label == "indicated rate tolerance"),
+        "{d:?}"
+    );
 }

@@ -91,7 +91,7 @@ const REASONS: [(&str, &str); 22] = [
     ),
     (
         "5.3.6.1",
-        "the turn-on transient is not modeled: 8.3 gives the output after turn-on only",
+        "the turn-on bench needs the turn-on time of 5.3.6.1",
     ),
     (
         "5.3.6.2",

@@ -19,6 +19,7 @@ mod coverage;
 mod drift;
 mod resolution;
 mod scale_factor;
+mod turn_on;
 
 pub use resolution::{CONFIDENCE, resolution_factor, standard_error};
 
@@ -352,6 +353,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .into_iter()
         .chain(scale_factor::benches(spec))
         .chain(alignment::benches(spec))
+        .chain(turn_on::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),
             Err(n) => verified(n.requirement, n.procedure),
