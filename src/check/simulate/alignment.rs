@@ -15,13 +15,13 @@
 
 use std::f64::consts::{SQRT_2, TAU};
 
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated};
 use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use crate::check::consistency::read::{count, quantity, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::Coefficients;
 use crate::quantity::format_sig;
-use crate::sim::{Quantization, RunError, Scene, Simulation};
+use crate::sim::{Quantization, Scene, Simulation};
 use crate::spec::{BlankValue, Spec};
 
 /// Samples per table revolution of the simulated run.
@@ -41,20 +41,15 @@ impl Trial for AlignmentTrial {
     fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
         // [position 0, 90] × [positive, negative]: sum and count of the indicated rate.
         let mut sums = [[(0.0f64, 0usize); 2]; 2];
-        self.simulation
-            .run(seed, id, 4096, |chunk| {
-                for s in chunk {
-                    let p = usize::from(s.position == Some(90));
-                    let d = usize::from(s.direction == Some('-'));
-                    sums[p][d].0 += s.rate;
-                    sums[p][d].1 += 1;
-                }
-                Ok::<(), std::convert::Infallible>(())
-            })
-            .map_err(|e| match e {
-                RunError::Sim(e) => BenchError::Sim(e),
-                RunError::Sink(never) => match never {},
-            })?;
+        self.simulation.run(seed, id, 4096, |chunk| {
+            for s in chunk {
+                let p = usize::from(s.position == Some(90));
+                let d = usize::from(s.direction == Some('-'));
+                sums[p][d].0 += s.rate;
+                sums[p][d].1 += 1;
+            }
+            Ok::<(), std::convert::Infallible>(())
+        })?;
         let mean = |(s, n): (f64, usize)| s / n.max(1) as f64;
         let position = |p: [(f64, usize); 2]| PositionOutputs {
             positive: mean(p[0]),
@@ -87,13 +82,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     if table_rate(spec).is_none() && revolutions.is_none() {
         return Vec::new();
     }
-    let not = |reason: String| {
-        vec![Err(NotSimulated {
-            requirement: REQUIREMENT,
-            procedure: PROCEDURE,
-            reason,
-        })]
-    };
+    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
     let Some((rate_filled, rate)) = table_rate(spec).filter(|(_, r)| r.is_finite() && *r > 0.0)
     else {
         return not("12.12.3.1 states no positive table rate".to_owned());

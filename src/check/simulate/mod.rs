@@ -38,7 +38,7 @@ use crate::analysis::scale_factor::ScaleFactorError;
 use crate::device::DeviceError;
 use crate::diagnostic::{self, Diagnostic};
 use crate::quantity::{Quantity, format_sig};
-use crate::sim::SimError;
+use crate::sim::{RunError, SimError};
 use crate::spec::{self, Filled, Spec};
 use crate::trace;
 
@@ -189,6 +189,28 @@ from_error!(
     ScaleFactor(ScaleFactorError),
     Misalignment(MisalignmentError)
 );
+
+impl From<RunError<std::convert::Infallible>> for BenchError {
+    fn from(e: RunError<std::convert::Infallible>) -> BenchError {
+        match e {
+            RunError::Sim(e) => BenchError::Sim(e),
+            RunError::Sink(never) => match never {},
+        }
+    }
+}
+
+/// The single candidate of a requirement that cannot be put on the bench, for `reason`.
+pub(super) fn not_simulated<'a>(
+    requirement: &'static str,
+    procedure: &'static str,
+    reason: String,
+) -> Vec<Candidate<'a>> {
+    vec![Err(NotSimulated {
+        requirement,
+        procedure,
+        reason,
+    })]
+}
 
 /// One trial of a device at a fixed fraction of the limit: the procedure's estimate (SI).
 pub(super) trait Trial: Sync {

@@ -14,12 +14,12 @@
 //! 12.5.4 tolerance (A where 12.5.4 states none) of the known input rate (the table rate and the
 //! earth rate along the IRA); the verdict is estimate ≤ T.
 
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated};
 use crate::check::consistency::read::quantity;
 use crate::device::{Device, SceneParameters};
 use crate::model::{Coefficients, TurnOnTransient};
 use crate::quantity::{Dimension, format_sig};
-use crate::sim::{Quantization, RunError, Scene, Simulation};
+use crate::sim::{Quantization, Scene, Simulation};
 use crate::spec::Spec;
 
 const PROCEDURE: &str = "12.5";
@@ -48,28 +48,23 @@ impl Trial for TurnOnTrial {
         let (mut sum, mut count) = (0.0, 0usize);
         let mut settled = None;
         let mut last_out = true;
-        self.simulation
-            .run(seed, id, 4096, |chunk| {
-                for s in chunk {
-                    sum += s.rate - s.true_rate;
-                    count += 1;
-                    if count == self.window {
-                        let out = (sum / count as f64).abs() > self.tolerance;
-                        if out {
-                            settled = None;
-                        } else if settled.is_none() {
-                            settled = Some(s.time_s);
-                        }
-                        last_out = out;
-                        (sum, count) = (0.0, 0);
+        self.simulation.run(seed, id, 4096, |chunk| {
+            for s in chunk {
+                sum += s.rate - s.true_rate;
+                count += 1;
+                if count == self.window {
+                    let out = (sum / count as f64).abs() > self.tolerance;
+                    if out {
+                        settled = None;
+                    } else if settled.is_none() {
+                        settled = Some(s.time_s);
                     }
+                    last_out = out;
+                    (sum, count) = (0.0, 0);
                 }
-                Ok::<(), std::convert::Infallible>(())
-            })
-            .map_err(|e| match e {
-                RunError::Sim(e) => BenchError::Sim(e),
-                RunError::Sink(never) => match never {},
-            })?;
+            }
+            Ok::<(), std::convert::Infallible>(())
+        })?;
         match settled {
             Some(t) if !last_out => Ok(t),
             _ => Err(BenchError::Parameter(
@@ -86,13 +81,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     else {
         return Vec::new();
     };
-    let not = |reason: String| {
-        vec![Err(NotSimulated {
-            requirement: REQUIREMENT,
-            procedure: PROCEDURE,
-            reason,
-        })]
-    };
+    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
     let Some((accuracy_filled, accuracy)) = quantity(spec, REQUIREMENT, "output accuracy") else {
         return not("5.3.6.1 states no output accuracy".to_owned());
     };
