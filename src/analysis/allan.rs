@@ -241,48 +241,55 @@ impl BlockSums {
             .map(|c| sum4(c.iter().map(|v| v.to_f64() - first)))
             .collect();
         let offset = super::compensated::sum(raw_block_sums.iter().copied()) / m as f64;
-        let mut checkpoints = Vec::with_capacity(raw_block_sums.len() + 1);
-        let mut acc = CompensatedSum::default();
-        checkpoints.push((0.0, 0.0));
-        for (b, s) in raw_block_sums.iter().enumerate() {
-            let len = BLOCK.min(m - b * BLOCK) as f64;
-            acc.add(*s);
-            acc.add(-offset * len);
-            checkpoints.push(acc.pair());
-        }
         let mut local = huge_page_buffer(m + 1);
         let y = |v: &T| (v.to_f64() - first) - offset;
-        // two blocks per loop, so that two dependency chains are in flight
-        local
+        // L(b·BLOCK + j) sums the block's samples before j; each block's chain runs on over its
+        // last sample to the block total, from which the checkpoints are built, so that
+        // C(b + 1) − C(b) is exactly the chain the local sums of block b come from. Two blocks per
+        // loop, so that two dependency chains are in flight.
+        let totals: Vec<[f64; 2]> = local
             .par_chunks_mut(2 * BLOCK)
             .enumerate()
-            .for_each(|(pair, out)| {
+            .map(|(pair, out)| {
                 let start = 2 * pair * BLOCK;
                 let (out1, out2) = out.split_at_mut(BLOCK.min(out.len()));
-                // L(b·BLOCK + j) sums the block's samples before j
-                let samples = |from: usize, out: &[f64]| match out.len() {
-                    0 => &rate[..0],
-                    len => &rate[from..from + len - 1],
-                };
-                let (x1, x2) = (samples(start, out1), samples(start + BLOCK, out2));
+                let block = |from: usize| &rate[from.min(m)..(from + BLOCK).min(m)];
+                let (x1, x2) = (block(start), block(start + BLOCK));
+                let (n1, n2) = (out1.len() - 1, out2.len().saturating_sub(1));
                 let (mut a, mut b) = (0.0, 0.0);
-                let common = x2.len();
+                let common = n1.min(n2);
                 for (((o1, o2), v1), v2) in out1[1..=common]
                     .iter_mut()
                     .zip(out2.iter_mut().skip(1))
                     .zip(&x1[..common])
-                    .zip(x2)
+                    .zip(&x2[..common])
                 {
                     a += y(v1);
                     b += y(v2);
                     *o1 = a;
                     *o2 = b;
                 }
-                for (o, v) in out1[common + 1..].iter_mut().zip(&x1[common..]) {
+                for (o, v) in out1[common + 1..].iter_mut().zip(&x1[common..n1]) {
                     a += y(v);
                     *o = a;
                 }
-            });
+                for (o, v) in out2.iter_mut().skip(common + 1).zip(&x2[common..n2]) {
+                    b += y(v);
+                    *o = b;
+                }
+                // the samples whose sums no local entry holds: the last of a full block
+                a = x1[n1..].iter().fold(a, |a, v| a + y(v));
+                b = x2[n2.min(x2.len())..].iter().fold(b, |b, v| b + y(v));
+                [a, b]
+            })
+            .collect();
+        let mut checkpoints = Vec::with_capacity(2 * totals.len() + 1);
+        let mut acc = CompensatedSum::default();
+        checkpoints.push((0.0, 0.0));
+        for total in totals.iter().flatten() {
+            acc.add(*total);
+            checkpoints.push(acc.pair());
+        }
         BlockSums {
             local,
             checkpoints,
@@ -326,7 +333,7 @@ impl BlockSums {
             let [b0, b1, b2] = starts.map(|s| (s + j) / BLOCK);
             // within one block the checkpoints cancel exactly
             let k = if b0 == b1 && b1 == b2 {
-                0.0
+                (0.0, 0.0)
             } else {
                 let mut k = CompensatedSum::default();
                 for (b, f) in [b2, b1, b0].into_iter().zip([1.0, -2.0, 1.0]) {
@@ -334,7 +341,7 @@ impl BlockSums {
                     k.add(f * hi);
                     k.add(f * lo);
                 }
-                k.value()
+                k.pair()
             };
             let [w0, w1, w2] = starts.map(|s| &self.local[s + j..s + end]);
             total += sum_sq(w0, w1, w2, k);
@@ -344,24 +351,26 @@ impl BlockSums {
     }
 }
 
-/// Σ_j (k + (w2_j − w1_j) − (w1_j − w0_j))², with element j added into accumulator j mod 8 and the
-/// eight accumulators summed in order at the end (enough independent chains to hide the add latency;
-/// deterministic). A zero `k` is not added (x + 0 = x but for the sign of zero, which the square
-/// drops), which saves one add in five. On x86-64 CPUs with AVX the same operations run in the same
+/// Σ_j ((k_hi + ((w2_j − w1_j) − (w1_j − w0_j))) + k_lo)², with element j added into accumulator
+/// j mod 8 and the eight accumulators summed in order at the end (enough independent chains to hide
+/// the add latency; deterministic). The checkpoint constant k is a double-double pair: k_hi and the
+/// local second difference nearly cancel (their sum is then exact), and k_lo keeps the rounding of
+/// k, which would otherwise be the same for every term of a block, out of the sum. A zero `k` is not
+/// added (x + 0 = x but for the sign of zero, which the square drops). On x86-64 CPUs with AVX the same operations run in the same
 /// order on four-wide registers (no fused multiply-add), so the result is bit-identical on every CPU.
-fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
+fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: (f64, f64)) -> f64 {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx") {
         // SAFETY: the CPU has AVX (checked just above), the only requirement of `avx::sum_sq`.
         return unsafe {
-            if k == 0.0 {
+            if k.0 == 0.0 {
                 avx::sum_sq::<false>(w0, w1, w2, k)
             } else {
                 avx::sum_sq::<true>(w0, w1, w2, k)
             }
         };
     }
-    if k == 0.0 {
+    if k.0 == 0.0 {
         sum_sq_portable::<false>(w0, w1, w2, k)
     } else {
         sum_sq_portable::<true>(w0, w1, w2, k)
@@ -370,18 +379,18 @@ fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
 
 const LANES: usize = 8;
 
-/// The second difference (w2 − w1) − (w1 − w0), plus `k` when `ADD_K`.
+/// The second difference (w2 − w1) − (w1 − w0), plus the pair `k` when `ADD_K`.
 #[inline(always)]
-fn second_difference<const ADD_K: bool>(w0: f64, w1: f64, w2: f64, k: f64) -> f64 {
+fn second_difference<const ADD_K: bool>(w0: f64, w1: f64, w2: f64, k: (f64, f64)) -> f64 {
     let d = (w2 - w1) - (w1 - w0);
-    if ADD_K { k + d } else { d }
+    if ADD_K { (k.0 + d) + k.1 } else { d }
 }
 
 /// The last `len mod 8` terms into accumulator 0, then the accumulators in order, compensated.
 fn finish<const ADD_K: bool>(
     mut acc: [f64; LANES],
     (w0, w1, w2): (&[f64], &[f64], &[f64]),
-    k: f64,
+    k: (f64, f64),
 ) -> f64 {
     for ((a, b), c) in w0.iter().zip(w1).zip(w2) {
         let d = second_difference::<ADD_K>(*a, *b, *c, k);
@@ -416,7 +425,7 @@ fn chunks<'a>(
     )
 }
 
-fn sum_sq_portable<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
+fn sum_sq_portable<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: (f64, f64)) -> f64 {
     let ((c0, c1, c2), rest) = chunks(w0, w1, w2);
     let mut acc = [0.0f64; LANES];
     for ((a, b), c) in c0.iter().zip(c1).zip(c2) {
@@ -438,9 +447,14 @@ mod avx {
     };
 
     #[target_feature(enable = "avx")]
-    pub(super) fn sum_sq<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: f64) -> f64 {
+    pub(super) fn sum_sq<const ADD_K: bool>(
+        w0: &[f64],
+        w1: &[f64],
+        w2: &[f64],
+        k: (f64, f64),
+    ) -> f64 {
         let ((c0, c1, c2), rest) = chunks(w0, w1, w2);
-        let kv = _mm256_set1_pd(k);
+        let (k_hi, k_lo) = (_mm256_set1_pd(k.0), _mm256_set1_pd(k.1));
         let mut acc = [_mm256_setzero_pd(); 2];
         for ((a, b), c) in c0.iter().zip(c1).zip(c2) {
             for (h, acc) in acc.iter_mut().enumerate() {
@@ -449,7 +463,11 @@ mod avx {
                 let [a, b, c]: [__m256d; 3] =
                     [a, b, c].map(|w| unsafe { _mm256_loadu_pd(w.as_ptr().add(4 * h)) });
                 let d = _mm256_sub_pd(_mm256_sub_pd(c, b), _mm256_sub_pd(b, a));
-                let d = if ADD_K { _mm256_add_pd(kv, d) } else { d };
+                let d = if ADD_K {
+                    _mm256_add_pd(_mm256_add_pd(k_hi, d), k_lo)
+                } else {
+                    d
+                };
                 *acc = _mm256_add_pd(*acc, _mm256_mul_pd(d, d));
             }
         }
@@ -528,22 +546,22 @@ mod tests {
         let (w0, rest) = w.split_at(1003);
         let (w1, w2) = rest.split_at(1003);
         for len in [0, 1, 7, 8, 9, 1003] {
-            for k in [0.0, 3.25e-3] {
+            for k in [(0.0, 0.0), (3.25e-3, 1.5e-20)] {
                 let (a, b, c) = (&w0[..len], &w1[..len], &w2[..len]);
                 // SAFETY: AVX is present (checked above).
                 let fast = unsafe {
-                    if k == 0.0 {
+                    if k.0 == 0.0 {
                         avx::sum_sq::<false>(a, b, c, k)
                     } else {
                         avx::sum_sq::<true>(a, b, c, k)
                     }
                 };
-                let portable = if k == 0.0 {
+                let portable = if k.0 == 0.0 {
                     sum_sq_portable::<false>(a, b, c, k)
                 } else {
                     sum_sq_portable::<true>(a, b, c, k)
                 };
-                assert_eq!(fast.to_bits(), portable.to_bits(), "len {len}, k {k}");
+                assert_eq!(fast.to_bits(), portable.to_bits(), "len {len}, k {k:?}");
             }
         }
     }
