@@ -4,8 +4,8 @@
 use cvgspec::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use cvgspec::model::{Bandwidth, Coefficients, OutputType, Term, TurnOnTransient};
 use cvgspec::sim::{
-    Conditions, EARTH_RATE, Orientation, Quantization, STANDARD_GRAVITY, Sample, Scene, SimError,
-    Simulation, TemperatureLeg,
+    Conditions, EARTH_RATE, Orientation, Quantization, RateRun, STANDARD_GRAVITY, Sample, Scene,
+    SimError, Simulation, TemperatureLeg,
 };
 
 fn samples(sim: &Simulation) -> Vec<Sample> {
@@ -92,9 +92,13 @@ fn a_drift_run_does_not_model_scale_factor_nonlinearity_but_a_rate_table_does() 
     let table = Simulation::new(
         &c,
         &Scene::ScaleFactor {
-            rates: vec![0.1, -0.1],
-            revolutions: 1.0,
-            measurements: 2,
+            runs: [0.1, -0.1]
+                .map(|rate| RateRun {
+                    rate,
+                    revolutions: 1.0,
+                    measurements: 2,
+                })
+                .to_vec(),
             zero_rate_runs: 1,
             zero_rate_duration: 5.0,
             tilt: 0.0,
@@ -383,4 +387,62 @@ fn a_record_without_samples_is_an_error() {
         Quantization::WhiteAngleNoise,
     );
     assert!(matches!(r, Err(SimError::Empty)));
+}
+
+/// 12.9.3.1 as one record: each line of the tabulation has its own revolutions and measurements,
+/// and the random drift runs on across the segments (the ± runs of 12.9.4.2.2 see correlated drift).
+#[test]
+fn a_scale_factor_series_is_one_record_with_a_revolution_count_per_line() {
+    let k = 1e-4;
+    let mut c = Coefficients::ideal(OutputType::Rate, 1.0);
+    c.noise.k = k;
+    let scene = Scene::ScaleFactor {
+        runs: vec![
+            RateRun {
+                rate: 0.5,
+                revolutions: 2.0,
+                measurements: 1,
+            },
+            RateRun {
+                rate: -0.5,
+                revolutions: 1.0,
+                measurements: 2,
+            },
+        ],
+        zero_rate_runs: 1,
+        zero_rate_duration: 10.0,
+        tilt: 0.0,
+    };
+    let sim = Simulation::new(
+        &c,
+        &scene,
+        &Conditions::default(),
+        10.0,
+        Quantization::WhiteAngleNoise,
+    )
+    .unwrap();
+    let r = samples(&sim);
+    // 10 s at rest, one measurement of 2 turns at 0.5 rad/s (8π s), two of 1 turn at −0.5 rad/s.
+    let turn =
+        |revolutions: f64| (revolutions * std::f64::consts::TAU / 0.5 * 10.0).round() as usize;
+    let lengths: Vec<usize> = (0..4)
+        .map(|k| r.iter().filter(|s| s.segment == k).count())
+        .collect();
+    assert_eq!(lengths, [100, turn(2.0), turn(1.0), turn(1.0)]);
+    assert_eq!(r.len(), lengths.iter().sum::<usize>());
+    assert_eq!(r[100].table_rate, 0.5);
+    assert_eq!(r.last().unwrap().table_rate, -0.5);
+    // The ideal rate output is the true rate (latitude 0: no earth rate on the vertical IRA) plus
+    // the rate random walk, which steps by K·√Δt·w per sample (w standard normal). At each segment
+    // boundary it moves by one such step: more than 6 of them has probability 2e-9. It has wandered
+    // far from zero by the last segment, so a walk restarted per segment would show a jump there.
+    let drift: Vec<f64> = r.iter().map(|s| s.rate - s.true_rate).collect();
+    let step = k * 0.1f64.sqrt();
+    let mut start = 0;
+    for n in &lengths[..3] {
+        start += n;
+        let jump = (drift[start] - drift[start - 1]).abs();
+        assert!(jump <= 6.0 * step, "jump {jump} at sample {start}");
+    }
+    assert!(drift[start].abs() > 6.0 * step, "{}", drift[start]);
 }

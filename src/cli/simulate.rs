@@ -16,8 +16,8 @@ use crate::model::text::{self, TextError};
 use crate::model::{Coefficients, OutputType, Term};
 use crate::quantity::{Dimension, Quantity, Unit};
 use crate::sim::{
-    Conditions, FlickerMethod, Orientation, Quantization, RunError, Sample, Scene, Simulation,
-    TemperatureLeg,
+    Conditions, FlickerMethod, Orientation, Quantization, RateRun, RunError, Sample, Scene,
+    Simulation, TemperatureLeg,
 };
 use crate::spec::{self, Spec};
 
@@ -132,10 +132,11 @@ struct RunArgs {
     /// Scale factor rates, signed for direction: "1, -1, 10, -10, 100, -100 deg/s".
     #[arg(long)]
     rates: Option<String>,
-    /// Table revolutions per measurement (scale factor, misalignment) [default: 1].
+    /// Table revolutions per measurement (scale factor, misalignment) [default: 1, or each stated
+    /// line's with --spec].
     #[arg(long)]
     revolutions: Option<f64>,
-    /// Measurements at each rate (scale factor) [default: 1].
+    /// Measurements at each rate (scale factor) [default: 1, or each stated line's with --spec].
     #[arg(long)]
     measurements: Option<u32>,
     /// Zero-rate runs before the rates (scale factor).
@@ -383,14 +384,33 @@ fn scene(a: &RunArgs, source: &Source) -> Result<Scene, Setup> {
             )?,
         },
         SceneName::ScaleFactor => Scene::ScaleFactor {
-            rates: source.pick(
-                flag_list("rates", &a.rates, D::ANGULAR_RATE, "deg/s"),
-                |p| p.rates.clone(),
-                ("the scale-factor scene", "12.9.3.1", "nominal input rate"),
-                "rates",
-            )?,
-            revolutions: revolutions()?,
-            measurements: source.or(a.measurements.map(Ok), |p| p.measurements, 1)?,
+            // Flag rates share --revolutions and --measurements; the stated tabulation keeps each
+            // line's unless a flag overrides it.
+            runs: source
+                .pick(
+                    flag_list("rates", &a.rates, D::ANGULAR_RATE, "deg/s").map(|r| {
+                        r.map(|rates| {
+                            rates
+                                .into_iter()
+                                .map(|rate| RateRun {
+                                    rate,
+                                    revolutions: 1.0,
+                                    measurements: 1,
+                                })
+                                .collect::<Vec<_>>()
+                        })
+                    }),
+                    |p| p.rate_runs.clone(),
+                    ("the scale-factor scene", "12.9.3.1", "nominal input rate"),
+                    "rates",
+                )?
+                .into_iter()
+                .map(|run| RateRun {
+                    revolutions: a.revolutions.unwrap_or(run.revolutions),
+                    measurements: a.measurements.unwrap_or(run.measurements),
+                    ..run
+                })
+                .collect(),
             zero_rate_runs: a.zero_rate_runs,
             zero_rate_duration: si("zero-rate-duration", &a.zero_rate_duration, D::TIME, "s")?,
             tilt: si("table-tilt", &a.table_tilt, D::ANGLE, "deg")?,

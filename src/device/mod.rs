@@ -31,7 +31,7 @@ use std::fmt;
 
 use crate::model::{Bandwidth, Coefficients, Markov, ModelError, OutputType};
 use crate::quantity::{Quantity, Statistic};
-use crate::sim::{Conditions, Orientation, TemperatureLeg};
+use crate::sim::{Conditions, Orientation, RateRun, TemperatureLeg};
 use crate::spec::{BlankValue, Spec};
 use crate::standard;
 
@@ -418,13 +418,11 @@ pub struct SceneParameters {
     /// The sample rate (Hz): 1 / 12.11.3.1 sample interval for the drift run, else
     /// `project.data_rate`.
     pub sample_rate: Option<f64>,
-    /// 12.9.3.1 input rates, signed by direction (rad/s).
-    pub rates: Option<Vec<f64>>,
-    /// Revolutions per measurement: 12.9.3.1 (the total of a rate over its measurements, the
-    /// smallest over the rates) or 12.12.3.1.
+    /// The 12.9.3.1 tabulation: each input rate signed by direction (rad/s), with its revolutions
+    /// per measurement (the stated total shared by its measurements) and its measurements.
+    pub rate_runs: Option<Vec<RateRun>>,
+    /// 12.12.3.1 revolutions at each table rate.
     pub revolutions: Option<f64>,
-    /// 12.9.3.1 measurements at each rate (the smallest over the rates).
-    pub measurements: Option<u32>,
     /// Table rate (rad/s): 12.12.3.1 positive table rate, 12.5.3 table rate.
     pub table_rate: Option<f64>,
     /// 12.11.3.3.2: stabilize at the start temperature, then ramp to the end temperature.
@@ -481,15 +479,14 @@ fn orientation(spec: &Spec) -> Result<Option<Orientation>, DeviceError> {
         })
 }
 
-/// 12.9.3.1: the rate list, signed by direction, with the fewest revolutions and measurements.
-fn rates(spec: &Spec) -> Result<Option<(Vec<f64>, f64, u32)>, DeviceError> {
+/// 12.9.3.1: the tabulation, rates signed by direction; a line without revolutions turns once per
+/// measurement, one without measurements is measured once.
+fn rate_runs(spec: &Spec) -> Result<Option<Vec<RateRun>>, DeviceError> {
     let rates: Vec<_> = spec.values_of("12.9.3.1", "nominal input rate").collect();
     if rates.is_empty() {
         return Ok(None);
     }
     let mut out = Vec::new();
-    let mut revolutions = f64::INFINITY;
-    let mut measurements = u32::MAX;
     for f in rates {
         let Some(q) = f.value.as_quantity() else {
             continue;
@@ -500,7 +497,6 @@ fn rates(spec: &Spec) -> Result<Option<(Vec<f64>, f64, u32)>, DeviceError> {
             Some("negative") => -1.0,
             _ => 1.0,
         };
-        out.push(sign * q.si_difference().abs());
         let number = |key: &str| {
             spec.value_at(&format!("{item}.{key}"))
                 .and_then(|v| match &v.value {
@@ -516,18 +512,14 @@ fn rates(spec: &Spec) -> Result<Option<(Vec<f64>, f64, u32)>, DeviceError> {
                 reason: "not a positive whole number".to_owned(),
             });
         }
-        measurements = measurements.min(m as u32);
-        if let Some(r) = number("revolutions") {
+        out.push(RateRun {
+            rate: sign * q.si_difference().abs(),
             // The total revolutions at a rate are shared by its measurements.
-            revolutions = revolutions.min(r / m);
-        }
+            revolutions: number("revolutions").map_or(1.0, |r| r / m),
+            measurements: m as u32,
+        });
     }
-    let revolutions = if revolutions.is_finite() {
-        revolutions
-    } else {
-        1.0
-    };
-    Ok(Some((out, revolutions, measurements)))
+    Ok(Some(out))
 }
 
 impl SceneParameters {
@@ -554,11 +546,7 @@ impl SceneParameters {
         if !tilts.is_empty() {
             p.tilts = Some(tilts);
         }
-        if let Some(r) = rates(spec)? {
-            p.rates = Some(r.0);
-            p.revolutions = Some(r.1);
-            p.measurements = Some(r.2);
-        }
+        p.rate_runs = rate_runs(spec)?;
         if let Some(q) = spec
             .values_of("12.12.3.1", "positive table rate")
             .find_map(|f| match &f.value {

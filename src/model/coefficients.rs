@@ -200,8 +200,9 @@ pub struct Coefficients {
     /// Sa, scale factor acceleration sensitivity along IRA, XRA, YRA (1/(m/s²)).
     pub scale_factor_acceleration: [f64; 3],
     /// Scale factor asymmetry (5.3.2.1.2, measured by 12.9.4.2.2), an "other" term of εK:
-    /// `+asymmetry/2` for positive and `−asymmetry/2` for negative input, so positive and negative
-    /// scale factors differ by `asymmetry` relative to their mean (fraction).
+    /// `+asymmetry/2` for positive and `−asymmetry/2` for negative input, so the positive and
+    /// negative rates per output S0(1 + εK ± asymmetry/2) differ by `asymmetry` relative to S0, and
+    /// by `asymmetry/(1 + εK)` relative to their mean as 5.3.2.1.2 measures it (fraction).
     pub scale_factor_asymmetry: f64,
     /// Quadratic scale factor nonlinearity (5.3.2.1.1, measured by 12.9.4.2.1), an "other" term of εK:
     /// `nonlinearity·I²` (1/(rad/s)²).

@@ -17,7 +17,7 @@ mod simulator;
 pub use error::SimError;
 pub use noise::{FlickerDesign, RandomDrift};
 pub use scene::{
-    Conditions, EARTH_RATE, Orientation, STANDARD_GRAVITY, Scene, Segment, Stimulus, TableMotion,
-    TemperatureCourse, TemperatureLeg,
+    Conditions, EARTH_RATE, Orientation, RateRun, STANDARD_GRAVITY, Scene, Segment, Stimulus,
+    TableMotion, TemperatureCourse, TemperatureLeg,
 };
 pub use simulator::{FlickerMethod, Quantization, RunError, Sample, Simulation};

@@ -259,6 +259,25 @@ pub enum TemperatureLeg {
     Step { to_c: f64, duration: f64 },
 }
 
+/// One line of the 12.9.3.1 tabulation: a signed input rate (the sign is the direction, rad/s),
+/// measured `measurements` times in a row, each over `revolutions` table turns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RateRun {
+    /// The table rate (rad/s, signed).
+    pub rate: f64,
+    /// Table revolutions per measurement.
+    pub revolutions: f64,
+    /// Measurements at the rate.
+    pub measurements: u32,
+}
+
+impl RateRun {
+    /// The duration of one measurement (s).
+    pub fn measurement_duration(&self) -> f64 {
+        self.revolutions * std::f64::consts::TAU / self.rate.abs()
+    }
+}
+
 /// The stimulus of one Part II test.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Scene {
@@ -267,14 +286,13 @@ pub enum Scene {
         orientation: Orientation,
         duration: f64,
     },
-    /// 12.9.3.1 (with 12.9.3.2.1 temperature and 12.9.3.2.2 table tilt): scale factor series on a
-    /// rate table with the IRA along the table axis. `rates` are signed (the sign is the direction);
-    /// each rate is measured `measurements` times over `revolutions` turns; zero-rate runs of
-    /// `zero_rate_duration` come first.
+    /// 12.9.3.1 (with 12.9.3.2.1 temperature and 12.9.3.2.2 table tilt): the scale factor series
+    /// as one continuous record on a rate table with the IRA along the table axis: zero-rate runs of
+    /// `zero_rate_duration` first, then each line of the tabulation in order, one segment per
+    /// measurement. One record means one random drift process throughout, so drift is correlated
+    /// between the runs as it is on a real table (12.9.4.2.2 subtracts runs from one another).
     ScaleFactor {
-        rates: Vec<f64>,
-        revolutions: f64,
-        measurements: u32,
+        runs: Vec<RateRun>,
         zero_rate_runs: u32,
         zero_rate_duration: f64,
         tilt: f64,
@@ -358,27 +376,25 @@ impl Scene {
                 )]
             }
             Scene::ScaleFactor {
-                rates,
-                revolutions,
-                measurements,
+                runs,
                 zero_rate_runs,
                 zero_rate_duration,
                 tilt,
             } => {
                 require(
-                    !rates.is_empty(),
+                    !runs.is_empty(),
                     "a scale factor series needs at least one rate",
                 )?;
                 require(
-                    rates.iter().all(|r| r.is_finite() && *r != 0.0),
+                    runs.iter().all(|r| r.rate.is_finite() && r.rate != 0.0),
                     "scale factor rates must be finite and non-zero (zero-rate runs are given separately)",
                 )?;
                 require(
-                    positive(*revolutions),
+                    runs.iter().all(|r| positive(r.revolutions)),
                     "the number of revolutions must be positive",
                 )?;
                 require(
-                    *measurements > 0,
+                    runs.iter().all(|r| r.measurements > 0),
                     "at least one measurement per rate is needed",
                 )?;
                 require(
@@ -398,13 +414,13 @@ impl Scene {
                         )
                     })
                     .collect();
-                for &r in rates {
-                    for _ in 0..*measurements {
+                for run in runs {
+                    for _ in 0..run.measurements {
                         segments.push(fixed(
                             IRA_ON_TABLE_AXIS,
                             table,
-                            TableMotion::Rate(r),
-                            turn(r, *revolutions),
+                            TableMotion::Rate(run.rate),
+                            run.measurement_duration(),
                             None,
                         ));
                     }

@@ -12,6 +12,8 @@ use super::common::{cvgspec, examples, rel, root};
 
 const SHORT: &str = "tests/integration/fixtures/simulate/drift-too-short.yaml";
 const GOOD: &str = "tests/integration/fixtures/simulate/well-designed.yaml";
+const SF_SHORT: &str = "tests/integration/fixtures/simulate/scale-factor-unresolved.yaml";
+const SF_GOOD: &str = "tests/integration/fixtures/simulate/scale-factor-resolved.yaml";
 
 fn load(path: &str) -> Spec {
     let bytes = std::fs::read(root().join(path)).unwrap();
@@ -259,8 +261,9 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials: none is an error. N, linearity and misalignment
-/// resolve in every example (r at its floor of 1.22); K, read only in the last octaves of each
+/// The examples' simulated findings at 100 trials: none is an error. N, the scale factor
+/// tolerance, linearity, asymmetry and misalignment resolve in every example (r at its floor of
+/// 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
 /// analytic `testability/drift-record-length` rule also raises.
 #[test]
@@ -289,7 +292,9 @@ fn the_examples_on_the_bench() {
                 "5.3.3.2.a",
                 "5.3.3.2.b",
                 "5.3.3.2.c",
+                "5.3.2",
                 "5.3.2.1.1",
+                "5.3.2.1.2",
                 "5.3.4.1"
             ],
             "{path}"
@@ -304,7 +309,8 @@ fn the_examples_on_the_bench() {
         found.sort_unstable();
         assert_eq!(found, errors, "{path}");
         for r in &report.results {
-            if ["5.3.3.2.a", "5.3.2.1.1", "5.3.4.1"].contains(&r.requirement) {
+            if ["5.3.3.2.a", "5.3.2", "5.3.2.1.1", "5.3.2.1.2", "5.3.4.1"].contains(&r.requirement)
+            {
                 assert!(
                     r.resolution_factor.is_some_and(|r| r <= 1.25),
                     "{path}: {r:?}"
@@ -344,4 +350,173 @@ fn a_run_too_long_to_simulate_is_listed_not_run() {
         n.reason
     );
     assert!(report.results.iter().all(|r| r.requirement != "5.3.4.1"));
+}
+
+/// 5.3.2 and 5.3.2.1.2 through a table of one revolution each way at 10 deg/s with N = 0.5
+/// deg/sqrt(h): each 36 s run's mean has σ = N/√(36 s) = 0.0014 deg/s, 139 ppm of the rate. The
+/// slope (y+ − y−)/2Ω then has σ = 98 ppm against a 20 ppm tolerance, so a device at half the
+/// tolerance passes with p ≈ Φ(10/98) − Φ(−30/98) = 0.16; the asymmetry (y+ + y− − 2·zero)/Ω has
+/// σ = √6 × 139 = 340 ppm against a 20 ppm limit, p(0.5) ≈ 0.05. Both are far below the 95 % the
+/// verdict needs (standard error 0.04 at 100 trials).
+#[test]
+fn a_rate_table_too_short_for_its_tolerance_and_asymmetry_is_an_error() {
+    let out = json(&[
+        "check",
+        "--simulate",
+        "--trials",
+        "100",
+        "--format",
+        "json",
+        SF_SHORT,
+    ]);
+    let file = &out["files"][0];
+    let found = simulated_findings(file);
+    assert_eq!(found.len(), 2, "{found:?}");
+    let expected = [
+        (
+            10,
+            ["5.3.2", "12.9.3.1", "12.9.4.1"],
+            "scale factor error limit 20 ppm (5.3.2, line 10)",
+        ),
+        (
+            13,
+            ["5.3.2.1.2", "12.9.3.1", "12.9.4.2.2"],
+            "asymmetry limit 20 ppm (5.3.2.1.2, line 13)",
+        ),
+    ];
+    for (d, (line, clauses, text)) in found.iter().zip(expected) {
+        assert_eq!(d["severity"], "error");
+        assert_eq!(d["line"], line);
+        let found: Vec<&str> = d["clauses"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect();
+        assert_eq!(found, clauses);
+        let message = d["message"].as_str().unwrap();
+        for text in [text, "100 trials, seed 1431", "resolution factor r > 2"] {
+            assert!(message.contains(text), "{text} in {message}");
+        }
+    }
+    assert!(
+        found[1]["message"]
+            .as_str()
+            .unwrap()
+            .contains("read at 10 deg/s")
+    );
+    let simulation = file["simulation"].as_array().unwrap();
+    let listed: Vec<(&str, &str)> = simulation
+        .iter()
+        .map(|s| {
+            (
+                s["requirement"].as_str().unwrap(),
+                s["procedure"].as_str().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(listed, [("5.3.2", "12.9"), ("5.3.2.1.2", "12.9")]);
+    for s in simulation {
+        assert!(s["resolution_factor"].is_null(), "{s}");
+        assert!(s["pass_probability"][0].as_f64().unwrap() < 0.5, "{s}");
+    }
+}
+
+/// A table to 300 deg/s each way with N = 0.01 deg/sqrt(h): the 36 s at 300 deg/s read the rate to
+/// 0.1 ppm, so the 1000 ppm tolerance, the 300 ppm linearity error and the 300 ppm asymmetry are
+/// each estimated within a few ppm of the truth: every device at 0.5 and 0.8 of its limit passes,
+/// every one at 1.25 and 2 fails.
+#[test]
+fn a_rate_table_that_resolves_its_scale_factor_limits_passes_the_bench() {
+    let report = simulate::bench(
+        &load(SF_GOOD),
+        Settings {
+            trials: 100,
+            ..Settings::default()
+        },
+    );
+    assert!(report.diagnostics.is_empty(), "{:?}", report.diagnostics);
+    assert!(
+        report.not_simulated.is_empty(),
+        "{:?}",
+        report.not_simulated
+    );
+    let simulated: Vec<&str> = report.results.iter().map(|r| r.requirement).collect();
+    assert_eq!(simulated, ["5.3.2", "5.3.2.1.1", "5.3.2.1.2"]);
+    for r in &report.results {
+        assert_eq!(r.pass_probability, [1.0, 1.0, 0.0, 0.0], "{r:?}");
+        assert!(r.resolution_factor.is_some_and(|r| r <= 1.25), "{r:?}");
+    }
+    // The JSON lists each of them.
+    let out = json(&[
+        "check",
+        "--simulate",
+        "--trials",
+        "10",
+        "--format",
+        "json",
+        SF_GOOD,
+    ]);
+    let listed: Vec<&str> = out["files"][0]["simulation"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["requirement"].as_str().unwrap())
+        .collect();
+    assert_eq!(listed, ["5.3.2", "5.3.2.1.1", "5.3.2.1.2"]);
+}
+
+#[test]
+fn a_rate_table_without_what_a_bench_needs_is_listed_not_run() {
+    let text = std::fs::read_to_string(root().join(SF_SHORT)).unwrap();
+    let bench = |text: &str| {
+        let spec = spec::load("t.yaml", text.as_bytes(), Limits::default())
+            .spec
+            .unwrap();
+        simulate::bench(
+            &spec,
+            Settings {
+                trials: 2,
+                ..Settings::default()
+            },
+        )
+    };
+    // Both lines positive: 12.9.4.2.2 has no pair to compare; the slope is still measured.
+    let one_way = text.replace("direction: negative", "direction: positive");
+    assert_ne!(one_way, text);
+    let report = bench(&one_way);
+    let simulated: Vec<&str> = report.results.iter().map(|r| r.requirement).collect();
+    assert_eq!(simulated, ["5.3.2"]);
+    let reasons: Vec<(&str, &str)> = report
+        .not_simulated
+        .iter()
+        .map(|n| (n.requirement, n.reason.as_str()))
+        .collect();
+    assert_eq!(
+        reasons,
+        [(
+            "5.3.2.1.2",
+            "12.9.3.1 measures no input rate in both directions, which 12.9.4.2.2 compares"
+        )]
+    );
+    // One line: no least-squares slope and no pair.
+    let one_line = text.replace(
+        "        - {input_rate: 10 deg/s, direction: negative, revolutions: 1, measurements: 1}\n",
+        "",
+    );
+    assert_ne!(one_line, text);
+    let report = bench(&one_line);
+    assert!(report.results.is_empty(), "{:?}", report.results);
+    let reasons: Vec<(&str, &str)> = report
+        .not_simulated
+        .iter()
+        .map(|n| (n.requirement, n.reason.as_str()))
+        .collect();
+    assert_eq!(
+        reasons,
+        [
+            ("5.3.2", "12.9.3.1 states fewer than two input rates"),
+            ("5.3.2.1.2", "12.9.3.1 states fewer than two input rates")
+        ]
+    );
 }

@@ -15,9 +15,11 @@
 //! their count of passes is kept, which is the same for any number of threads.
 
 mod alignment;
+mod asymmetry;
 mod drift;
 mod resolution;
 mod scale_factor;
+mod scale_factor_tolerance;
 
 pub use resolution::{CONFIDENCE, resolution_factor, standard_error};
 
@@ -230,6 +232,7 @@ fn trial_id(family: u64, fraction: usize, trial: u32) -> u64 {
 }
 
 /// The trial id of scene `scene` of a procedure with several scenes.
+#[allow(dead_code)] // unused since the 12.9 series became one record; kept for benches with several runs
 pub(super) fn scene_id(id: u64, scene: usize) -> u64 {
     id | ((scene as u64) << 44)
 }
@@ -349,7 +352,9 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
     };
     let candidates = drift::benches(spec)
         .into_iter()
+        .chain(scale_factor_tolerance::benches(spec))
         .chain(scale_factor::benches(spec))
+        .chain(asymmetry::benches(spec))
         .chain(alignment::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),

@@ -1,38 +1,40 @@
-//! The 12.9 scale factor test series on the bench: the linearity error of full scale (5.3.2.1.1)
-//! through the rate table of 12.9.3.1 with the document's rates, directions, revolutions and
-//! measurements, reduced by 12.9.4.1 and 12.9.4.2.1.
+//! The 12.9 scale factor test series on the bench: the 12.9.3.1 rate table with the document's
+//! rates, directions, revolutions and measurements as one continuous record ([`Series`]), shared
+//! by the three requirements it verifies (the others in [`super::scale_factor_tolerance`] and
+//! [`super::asymmetry`]); here the linearity error of full scale (5.3.2.1.1) reduced by 12.9.4.1 and
+//! 12.9.4.2.1.
 //!
-//! The device: every stated limit, except the asymmetry, held at its nominal zero (its kink at zero
-//! rate would add to the residuals). A linearity error has no shape in Part I; the device's is the
-//! quadratic εK term of 8.3 (a cubic deviation of the output), sized so that the procedure run on the
-//! noise-free device reports exactly f × the limit. Gyro noise, bias and εK0 are at their limits;
-//! table rate error and mounting alignment are not simulated.
+//! The linearity device: every stated limit, except the asymmetry, held at its nominal zero (its
+//! kink at zero rate would add to the residuals). A linearity error has no shape in Part I; the
+//! device's is the quadratic εK term of 8.3 (a cubic deviation of the output), sized so that the
+//! procedure run on the noise-free device reports exactly f × the limit. Gyro noise, bias and εK0
+//! are at their limits; table rate error and mounting alignment are not simulated.
 //!
-//! Not on the bench: the asymmetry of 5.3.2.1.2. Its noise is the difference of drift between the
-//! ± runs and the zero-rate run, which a continuous series correlates; the rate runs here are
-//! separate simulations (the scale factor scene has one revolution count for all rates), which would
-//! overstate that noise.
+//! The series: the zero table rate measurement that 12.9.3.1 requires (and the document does not
+//! size) comes first and lasts as long as the longest line of the tabulation (all its
+//! measurements), so that the mean it subtracts is no noisier than the one it corrects (12.9.4.2.2
+//! subtracts it from both directions' means); then each line of the
+//! tabulation in the document's order, its measurements one after another (revolutions shared
+//! equally). It is one simulated record, so the random drift runs on from one measurement to the
+//! next as it does on a real table: what 12.9.4 subtracts (a zero-rate mean from a rate mean, a
+//! negative-rate scale factor from a positive one) sees drift that is correlated in time.
 //!
-//! The scenes: each stated rate is one continuous run of its measurements (revolutions shared equally),
-//! the rates are separate runs with their own streams, and the zero table rate measurement that 12.9.3.1
-//! requires (and the document does not size) lasts as long as the longest rate measurement.
-//!
-//! Reduction: only measurement means enter the analysis, so each run is sampled at
-//! [`SAMPLES_PER_REVOLUTION`] per table revolution and at least [`MIN_SAMPLES`] per measurement (the
-//! mean of the simulated noise over a measurement does not depend on the sample interval for white
-//! rate and white angle noise, and the earth-rate components that turn with the table sum to zero over
-//! whole revolutions sampled at four or more evenly spaced points per turn).
+//! Reduction: only measurement means enter the analysis, so the record is sampled at
+//! [`SAMPLES_PER_REVOLUTION`] per revolution of the fastest rate and at least [`MIN_SAMPLES`] per
+//! measurement (the mean of the simulated noise over a measurement does not depend on the sample
+//! interval for white rate and white angle noise, and the earth-rate components that turn with the
+//! table sum to zero over whole revolutions sampled at four or more evenly spaced points per turn).
 
 use std::f64::consts::TAU;
 
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial, scene_id};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial};
 use crate::analysis::scale_factor::{RateMeasurement, ScaleFactorResult, scale_factor};
 use crate::check::consistency::read::{quantity, sibling, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::{Coefficients, NoiseCoefficients};
 use crate::quantity::format_sig;
-use crate::sim::{Conditions, Orientation, Quantization, RunError, Scene, Simulation};
-use crate::spec::{BlankValue, Filled, Spec};
+use crate::sim::{Conditions, Quantization, RateRun, RunError, Scene, Simulation};
+use crate::spec::{BlankValue, Spec};
 
 /// Samples per table revolution of a simulated rate run.
 pub const SAMPLES_PER_REVOLUTION: f64 = 4.0;
@@ -45,17 +47,17 @@ const FAMILY: u64 = 3;
 
 /// One row of the 12.9.3.1 table.
 #[derive(Clone, Copy, Debug)]
-struct Row {
+pub(super) struct Row {
     /// Signed input rate (rad/s).
-    rate: f64,
+    pub rate: f64,
     /// Revolutions per measurement.
-    revolutions: f64,
+    pub revolutions: f64,
     /// Measurements at the rate.
-    measurements: u32,
+    pub measurements: u32,
 }
 
 /// The 12.9.3.1 rows of `spec`.
-fn rows(spec: &Spec) -> Result<Vec<Row>, BenchError> {
+pub(super) fn rows(spec: &Spec) -> Result<Vec<Row>, BenchError> {
     let mut out = Vec::new();
     for f in values(spec, "12.9.3.1", "nominal input rate") {
         let Some(q) = f.value.as_quantity() else {
@@ -97,136 +99,160 @@ fn rows(spec: &Spec) -> Result<Vec<Row>, BenchError> {
     Ok(out)
 }
 
-/// The runs of the series: one per row, then the zero-rate measurement.
-struct Series {
-    scenes: Vec<(Scene, f64)>,
+/// The 12.9.3.1 series as one continuous record: the zero-rate measurement, then every row.
+#[derive(Clone)]
+pub(super) struct Series {
+    scene: Scene,
+    sample_rate: f64,
     conditions: Conditions,
+    /// The table input rate of each segment of the record (rad/s).
+    inputs: Vec<f64>,
 }
 
 impl Series {
-    fn new(rows: &[Row], conditions: Conditions) -> Series {
-        let duration = |r: &Row| r.revolutions * TAU / r.rate.abs();
-        let longest = rows.iter().map(duration).fold(0.0, f64::max);
-        let mut scenes: Vec<(Scene, f64)> = rows
+    /// The series of `rows` under `conditions`.
+    pub(super) fn new(rows: &[Row], conditions: Conditions) -> Series {
+        let runs: Vec<RateRun> = rows
             .iter()
-            .map(|r| {
-                let rate =
-                    (SAMPLES_PER_REVOLUTION * r.rate.abs() / TAU).max(MIN_SAMPLES / duration(r));
-                let scene = Scene::ScaleFactor {
-                    rates: vec![r.rate],
-                    revolutions: r.revolutions,
-                    measurements: r.measurements,
-                    zero_rate_runs: 0,
-                    zero_rate_duration: 0.0,
-                    tilt: 0.0,
-                };
-                (scene, rate)
+            .map(|r| RateRun {
+                rate: r.rate,
+                revolutions: r.revolutions,
+                measurements: r.measurements,
             })
             .collect();
-        // The IRA up on a level table, at rest: the mounting of the rate runs without the rotation.
-        scenes.push((
-            Scene::Drift {
-                orientation: Orientation::IraUp,
-                duration: longest,
+        // The zero-rate run: as long as the longest line, so that the mean it subtracts is no
+        // noisier than the mean of any rate it corrects.
+        let longest = runs
+            .iter()
+            .map(|r| r.measurement_duration() * f64::from(r.measurements))
+            .fold(0.0, f64::max);
+        let shortest = runs
+            .iter()
+            .map(RateRun::measurement_duration)
+            .fold(f64::INFINITY, f64::min);
+        let fastest = rows.iter().fold(0.0f64, |m, r| m.max(r.rate.abs()));
+        let sample_rate = (SAMPLES_PER_REVOLUTION * fastest / TAU).max(MIN_SAMPLES / shortest);
+        let mut inputs = vec![0.0];
+        for r in rows {
+            inputs.extend(std::iter::repeat_n(r.rate, r.measurements as usize));
+        }
+        Series {
+            scene: Scene::ScaleFactor {
+                runs,
+                zero_rate_runs: 1,
+                zero_rate_duration: longest,
+                tilt: 0.0,
             },
-            MIN_SAMPLES / longest,
-        ));
-        Series { scenes, conditions }
+            sample_rate,
+            conditions,
+            inputs,
+        }
     }
 
     /// The samples of one trial of the series.
-    fn samples(&self) -> f64 {
-        self.scenes
-            .iter()
-            .map(|(scene, rate)| match scene {
-                Scene::ScaleFactor {
-                    rates,
-                    revolutions,
-                    measurements,
-                    ..
-                } => {
-                    let each = revolutions * TAU / rates[0].abs();
-                    (each * rate).round() * f64::from(*measurements)
-                }
-                Scene::Drift { duration, .. } => (duration * rate).round(),
-                _ => 0.0,
+    pub(super) fn samples(&self) -> f64 {
+        let Scene::ScaleFactor {
+            runs,
+            zero_rate_duration,
+            ..
+        } = &self.scene
+        else {
+            return 0.0;
+        };
+        runs.iter()
+            .map(|r| {
+                (r.measurement_duration() * self.sample_rate).round() * f64::from(r.measurements)
             })
-            .sum()
+            .sum::<f64>()
+            + (zero_rate_duration * self.sample_rate).round()
     }
 
-    fn simulations(&self, c: &Coefficients) -> Result<Vec<Simulation>, BenchError> {
-        self.scenes
-            .iter()
-            .map(|(scene, rate)| {
-                Simulation::new(
-                    c,
-                    scene,
-                    &self.conditions,
-                    *rate,
-                    Quantization::WhiteAngleNoise,
-                )
-                .map_err(BenchError::from)
+    /// The sample interval of the record (s): a whole-angle output's data interval.
+    pub(super) fn interval(&self) -> f64 {
+        1.0 / self.sample_rate
+    }
+
+    /// The simulation of the series for a device with coefficients `c`.
+    pub(super) fn simulation(&self, c: &Coefficients) -> Result<Simulation, BenchError> {
+        Ok(Simulation::new(
+            c,
+            &self.scene,
+            &self.conditions,
+            self.sample_rate,
+            Quantization::WhiteAngleNoise,
+        )?)
+    }
+
+    /// One trial of the series through 12.9.4: the mean indicated rate of each measurement
+    /// against its table rate.
+    pub(super) fn measure(
+        &self,
+        simulation: &Simulation,
+        seed: u64,
+        id: u64,
+    ) -> Result<ScaleFactorResult, BenchError> {
+        let mut sums = vec![(0.0f64, 0usize); self.inputs.len()];
+        simulation
+            .run(seed, id, 4096, |chunk| {
+                for s in chunk {
+                    if let Some(sum) = sums.get_mut(s.segment as usize) {
+                        sum.0 += s.rate;
+                        sum.1 += 1;
+                    }
+                }
+                Ok::<(), std::convert::Infallible>(())
             })
-            .collect()
+            .map_err(|e| match e {
+                RunError::Sim(e) => BenchError::Sim(e),
+                RunError::Sink(never) => match never {},
+            })?;
+        let points: Vec<RateMeasurement> = sums
+            .iter()
+            .zip(&self.inputs)
+            .filter(|((_, n), _)| *n > 0)
+            .map(|((s, n), &input)| RateMeasurement {
+                input_rate: input,
+                output: s / *n as f64,
+            })
+            .collect();
+        Ok(scale_factor(&points)?)
     }
 }
 
-/// The measurements of one trial of the series through 12.9.4.
-fn measure(
-    simulations: &[Simulation],
-    rows: &[Row],
-    seed: u64,
-    id: u64,
-) -> Result<ScaleFactorResult, BenchError> {
-    let mut points = Vec::new();
-    for (j, sim) in simulations.iter().enumerate() {
-        let input = rows.get(j).map_or(0.0, |r| r.rate);
-        // The mean indicated rate of each segment (one segment per measurement).
-        let mut sums: Vec<(f64, usize)> = Vec::new();
-        sim.run(seed, scene_id(id, j), 4096, |chunk| {
-            for s in chunk {
-                let k = s.segment as usize;
-                if sums.len() <= k {
-                    sums.resize(k + 1, (0.0, 0));
-                }
-                sums[k].0 += s.rate;
-                sums[k].1 += 1;
-            }
-            Ok::<(), std::convert::Infallible>(())
-        })
-        .map_err(|e| match e {
-            RunError::Sim(e) => BenchError::Sim(e),
-            RunError::Sink(never) => match never {},
-        })?;
-        points.extend(
-            sums.iter()
-                .filter(|(_, n)| *n > 0)
-                .map(|(s, n)| RateMeasurement {
-                    input_rate: input,
-                    output: s / *n as f64,
-                }),
-        );
+/// The rows, the series and the device at every stated limit of a document that states the
+/// 12.9.3.1 tabulation: what each 12.9 bench starts from.
+pub(super) fn setup(spec: &Spec) -> Result<(Vec<Row>, Series, Coefficients), BenchError> {
+    let rows = rows(spec)?;
+    if rows.len() < 2 {
+        return Err(BenchError::Parameter(
+            "12.9.3.1 states fewer than two input rates".to_owned(),
+        ));
     }
-    Ok(scale_factor(&points)?)
+    let params = SceneParameters::from_spec(spec)?;
+    let series = Series::new(&rows, params.conditions());
+    if series.samples() > MAX_TRIAL_SAMPLES {
+        return Err(BenchError::Parameter(format!(
+            "the rate table needs {} samples per trial at {} per revolution of its fastest rate; the bench simulates at most {}",
+            format_sig(series.samples(), 2),
+            SAMPLES_PER_REVOLUTION,
+            MAX_TRIAL_SAMPLES
+        )));
+    }
+    let device = Device::from_spec(spec, series.interval())?;
+    Ok((rows, series, device.coefficients))
 }
 
 /// The coefficient whose noise-free device the procedure reports at a linearity error of `target`:
 /// the reported error is proportional to the quadratic εK coefficient to first order, so two
 /// proportional corrections from a trial value land on it to second order in the (ppm-sized)
 /// coefficient.
-fn size(
-    base: &Coefficients,
-    series: &Series,
-    rows: &[Row],
-    start: f64,
-    target: f64,
-) -> Result<f64, BenchError> {
+fn size(base: &Coefficients, series: &Series, start: f64, target: f64) -> Result<f64, BenchError> {
     let mut quiet = base.clone();
     quiet.noise = NoiseCoefficients::default();
     let mut v = start;
     for _ in 0..2 {
         quiet.scale_factor_nonlinearity = v;
-        let reported = read(&measure(&series.simulations(&quiet)?, rows, 0, 0)?);
+        let reported = read(&series.measure(&series.simulation(&quiet)?, 0, 0)?);
         if !(reported.is_finite() && reported > 0.0) {
             return Err(BenchError::Parameter(
                 "the rate table does not show the linearity error of the noise-free device"
@@ -243,61 +269,44 @@ fn read(result: &ScaleFactorResult) -> f64 {
     result.max_linearity_error_of_full_scale.abs()
 }
 
-/// One trial of the series.
-struct SeriesTrial {
-    simulations: Vec<Simulation>,
-    rows: Vec<Row>,
+/// The series as the finding describes it.
+pub(super) fn describe(rows: &[Row]) -> String {
+    format!(
+        "{} rate runs after a zero-rate run as long as the longest of them, one continuous record sampled {} times per revolution of the fastest rate (at least {} per measurement); table rate error and alignment not simulated",
+        rows.len(),
+        SAMPLES_PER_REVOLUTION,
+        MIN_SAMPLES,
+    )
 }
 
-impl Trial for SeriesTrial {
+/// One trial of the series: the device's simulation, its 12.9.4 results read by `read`.
+pub(super) struct SeriesTrial<F> {
+    /// The series.
+    pub series: Series,
+    /// The device's simulation.
+    pub simulation: Simulation,
+    /// The estimate from the 12.9.4 results.
+    pub read: F,
+}
+
+impl<F: Fn(&ScaleFactorResult) -> Result<f64, BenchError> + Sync> Trial for SeriesTrial<F> {
     fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
-        Ok(read(&measure(&self.simulations, &self.rows, seed, id)?))
+        (self.read)(&self.series.measure(&self.simulation, seed, id)?)
     }
 }
 
 /// The 12.9 bench of `spec`: the linearity error of full scale, where stated, when the document
 /// states the 12.9.3.1 rate table.
 pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
-    let rate_fills: Vec<&Filled> = values(spec, "12.9.3.1", "nominal input rate").collect();
+    let Some(table) = values(spec, "12.9.3.1", "nominal input rate").next() else {
+        return Vec::new();
+    };
     let Some((filled, limit)) = quantity(spec, REQUIREMENT, "linearity error of full scale")
         .filter(|(_, v)| v.si_difference() > 0.0)
     else {
         return Vec::new();
     };
-    if rate_fills.is_empty() {
-        return Vec::new();
-    }
-    let setup = || -> Result<(Vec<Row>, Series, Coefficients), BenchError> {
-        let rows = rows(spec)?;
-        if rows.len() < 2 {
-            return Err(BenchError::Parameter(
-                "12.9.3.1 states fewer than two input rates".to_owned(),
-            ));
-        }
-        let params = SceneParameters::from_spec(spec)?;
-        let conditions = params.conditions();
-        let series = Series::new(&rows, conditions);
-        if series.samples() > MAX_TRIAL_SAMPLES {
-            return Err(BenchError::Parameter(format!(
-                "the rate table needs {} samples per trial at {} per revolution; the bench simulates at most {}",
-                format_sig(series.samples(), 2),
-                SAMPLES_PER_REVOLUTION,
-                MAX_TRIAL_SAMPLES
-            )));
-        }
-        // A whole-angle output's word interval only converts output to rate: the shortest run's.
-        let interval = series
-            .scenes
-            .iter()
-            .map(|(_, r)| 1.0 / r)
-            .fold(f64::INFINITY, f64::min);
-        let device = Device::from_spec(spec, interval)?;
-        let mut base = device.coefficients;
-        // Held at nominal: the asymmetry's kink at zero rate would add to the fit residuals.
-        base.scale_factor_asymmetry = 0.0;
-        Ok((rows, series, base))
-    };
-    let (rows, series, base) = match setup() {
+    let (rows, series, mut base) = match setup(spec) {
         Ok(s) => s,
         Err(e) => {
             return vec![Err(NotSimulated {
@@ -307,16 +316,16 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             })];
         }
     };
+    // Held at nominal: the asymmetry's kink at zero rate would add to the fit residuals.
+    base.scale_factor_asymmetry = 0.0;
     let full_scale = rows.iter().fold(0.0f64, |m, r| m.max(r.rate.abs()));
     let target = limit.si_difference();
     // A trial value of the right order: a quadratic εK of target/full-scale² leaves residuals of
     // that order at full scale.
     let start = target / (full_scale * full_scale);
     let model = format!(
-        "gyro noise, bias and εK0 at their limits, asymmetry at nominal, a quadratic εK sized so that the noise-free series reports f × the limit; {} rate runs sampled {} times per revolution (at least {} per measurement), a zero-rate run as long as the longest measurement; table rate error and alignment not simulated",
-        rows.len(),
-        SAMPLES_PER_REVOLUTION,
-        MIN_SAMPLES,
+        "gyro noise, bias and εK0 at their limits, asymmetry at nominal, a quadratic εK sized so that the noise-free series reports f × the limit; {}",
+        describe(&rows)
     );
     vec![Ok(Bench {
         requirement: REQUIREMENT,
@@ -326,15 +335,15 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         family: FAMILY,
         filled,
         limit,
-        related: vec![(rate_fills[0], "12.9.3.1 rate table")],
+        related: vec![(table, "12.9.3.1 rate table")],
         model,
         prepare: Box::new(move |f| {
-            let v = size(&base, &series, &rows, start, f * target)?;
             let mut c = base.clone();
-            c.scale_factor_nonlinearity = v;
+            c.scale_factor_nonlinearity = size(&base, &series, start, f * target)?;
             Ok(Box::new(SeriesTrial {
-                simulations: series.simulations(&c)?,
-                rows: rows.clone(),
+                simulation: series.simulation(&c)?,
+                series: series.clone(),
+                read: |r: &ScaleFactorResult| Ok(read(r)),
             }) as Box<dyn Trial>)
         }),
     })]
