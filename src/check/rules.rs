@@ -413,7 +413,7 @@ pub const RULES: &[Rule] = &[
     rule(
         "testability/simulated-resolution",
         Error,
-        "5.3.3.2.a, 5.3.3.2.b, 5.3.3.2.c, 12.11.3.1, 12.11.4.1.2, 5.3.2.1.1, 12.9.3.1, 12.9.4.2.1, 5.3.4.1, 12.12.3.1, 12.12.4.1",
+        "5.3.3.2.a, 5.3.3.2.b, 5.3.3.2.c, 12.11.3.1, 12.11.4.1.2, 5.3.2, 5.3.2.1.1, 5.3.2.1.2, 12.9.3.1, 12.9.4.1, 12.9.4.2.1, 12.9.4.2.2, 5.3.4.1, 12.12.3.1, 12.12.4.1",
         "with --simulate: devices at 0.5, 0.8, 1.25 and 2 × a limit, simulated through the procedure that verifies it, do not pass and fail with 95 % (r > 2 error, r > 1.25 warning)",
     ),
 ];

@@ -154,22 +154,26 @@ fn the_same_seed_gives_the_same_results_and_another_seed_other_ones() {
 
 #[test]
 fn results_do_not_depend_on_the_number_of_threads() {
-    let spec = load(SHORT);
-    let settings = Settings {
-        trials: 40,
-        seed: 3,
-    };
-    let with = |threads: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| simulate::bench(&spec, settings))
-    };
-    let one = with(1);
-    let two = with(2);
-    assert_eq!(deterministic(&one.results), deterministic(&two.results));
-    assert_eq!(one.diagnostics, two.diagnostics);
+    // The drift run, and the 12.9 series whose pass probabilities sit between 0 and 1.
+    for path in [SHORT, SF_SHORT] {
+        let spec = load(path);
+        let settings = Settings {
+            trials: 40,
+            seed: 3,
+        };
+        let with = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| simulate::bench(&spec, settings))
+        };
+        let one = with(1);
+        let two = with(2);
+        assert!(!one.results.is_empty(), "{path}");
+        assert_eq!(deterministic(&one.results), deterministic(&two.results));
+        assert_eq!(one.diagnostics, two.diagnostics);
+    }
 }
 
 #[test]
@@ -376,7 +380,7 @@ fn a_rate_table_too_short_for_its_tolerance_and_asymmetry_is_an_error() {
         (
             10,
             ["5.3.2", "12.9.3.1", "12.9.4.1"],
-            "scale factor error limit 20 ppm (5.3.2, line 10)",
+            "εK0 limit 20 ppm (5.3.2, line 10)",
         ),
         (
             13,
@@ -464,6 +468,22 @@ fn a_rate_table_that_resolves_its_scale_factor_limits_passes_the_bench() {
         .map(|s| s["requirement"].as_str().unwrap())
         .collect();
     assert_eq!(listed, ["5.3.2", "5.3.2.1.1", "5.3.2.1.2"]);
+    let run = cvgspec(&[
+        "check",
+        "--simulate",
+        "--trials",
+        "10",
+        "--color",
+        "never",
+        SF_GOOD,
+    ]);
+    for text in [
+        "5.3.2      εK0              12.9",
+        "5.3.2.1.1  linearity error  12.9",
+        "5.3.2.1.2  asymmetry        12.9",
+    ] {
+        assert!(run.stdout.contains(text), "{text} in {}", run.stdout);
+    }
 }
 
 #[test]

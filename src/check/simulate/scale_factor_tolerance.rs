@@ -106,7 +106,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         requirement: REQUIREMENT,
         procedure: PROCEDURE,
         clauses: &["5.3.2", "12.9.3.1", "12.9.4.1"],
-        symbol: "scale factor error",
+        symbol: "εK0",
         family: FAMILY,
         filled,
         limit: &tolerance.plus,
