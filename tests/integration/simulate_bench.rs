@@ -427,9 +427,11 @@ fn a_rate_table_too_short_for_its_tolerance_and_asymmetry_is_an_error() {
 }
 
 /// A table to 300 deg/s each way with N = 0.01 deg/sqrt(h): the 36 s at 300 deg/s read the rate to
-/// 0.1 ppm, so the 1000 ppm tolerance, the 300 ppm linearity error and the 300 ppm asymmetry are
-/// each estimated within a few ppm of the truth: every device at 0.5 and 0.8 of its limit passes,
-/// every one at 1.25 and 2 fails.
+/// 0.1 ppm (the slope and the asymmetry are read there), a 12 s measurement at 10 deg/s to 4.8e-5
+/// deg/s, 0.16 ppm of full scale (a linearity residual). The fractions nearest the limit, 0.8
+/// and 1.25, put the 1000 ppm tolerance, the 300 ppm linearity error and the 300 ppm asymmetry at
+/// least 60 ppm from their limits, over a hundred standard deviations of any of their estimates:
+/// every device at 0.5 and 0.8 of its limit passes, every one at 1.25 and 2 fails.
 #[test]
 fn a_rate_table_that_resolves_its_scale_factor_limits_passes_the_bench() {
     let report = simulate::bench(
