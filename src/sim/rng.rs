@@ -33,6 +33,9 @@ pub enum Stream {
     Quantization,
     /// The i-th Markov term.
     Markov(usize),
+    /// A test condition's set point error within its stated tolerance (a stimulus drawn once per
+    /// trial, e.g. a 12.9.3.2.1 chamber temperature), not a noise term.
+    SetPoint,
 }
 
 impl Stream {
@@ -42,6 +45,7 @@ impl Stream {
             Stream::BiasInstability => 1,
             Stream::RateRandomWalk => 2,
             Stream::Quantization => 3,
+            Stream::SetPoint => 4,
             Stream::Markov(i) => 6 + i as u64,
         }
     }

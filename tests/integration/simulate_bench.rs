@@ -259,8 +259,9 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials: none is an error. N, linearity and misalignment
-/// resolve in every example (r at its floor of 1.22); K, read only in the last octaves of each
+/// The examples' simulated findings at 100 trials: none is an error. N, linearity, the temperature
+/// change of the scale factor and misalignment resolve in every example (r at its floor of 1.22);
+/// K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
 /// analytic `testability/drift-record-length` rule also raises.
 #[test]
@@ -290,6 +291,7 @@ fn the_examples_on_the_bench() {
                 "5.3.3.2.b",
                 "5.3.3.2.c",
                 "5.3.2.1.1",
+                "5.3.2.2.1",
                 "5.3.4.1"
             ],
             "{path}"
@@ -304,7 +306,7 @@ fn the_examples_on_the_bench() {
         found.sort_unstable();
         assert_eq!(found, errors, "{path}");
         for r in &report.results {
-            if ["5.3.3.2.a", "5.3.2.1.1", "5.3.4.1"].contains(&r.requirement) {
+            if ["5.3.3.2.a", "5.3.2.1.1", "5.3.2.2.1", "5.3.4.1"].contains(&r.requirement) {
                 assert!(
                     r.resolution_factor.is_some_and(|r| r <= 1.25),
                     "{path}: {r:?}"

@@ -18,6 +18,7 @@ mod alignment;
 mod drift;
 mod resolution;
 mod scale_factor;
+mod scale_factor_sensitivity;
 
 pub use resolution::{CONFIDENCE, resolution_factor, standard_error};
 
@@ -33,6 +34,7 @@ use crate::analysis::allan::AllanError;
 use crate::analysis::allan_fit::FitError;
 use crate::analysis::misalignment::MisalignmentError;
 use crate::analysis::scale_factor::ScaleFactorError;
+use crate::analysis::sensitivity::SensitivityError;
 use crate::device::DeviceError;
 use crate::diagnostic::{self, Diagnostic};
 use crate::quantity::{Quantity, format_sig};
@@ -150,6 +152,8 @@ pub enum BenchError {
     ScaleFactor(ScaleFactorError),
     /// 12.12.4.1: no misalignment.
     Misalignment(MisalignmentError),
+    /// 12.9.4.3: no sensitivity.
+    Sensitivity(SensitivityError),
     /// A stated parameter the procedure needs is missing or unusable.
     Parameter(String),
 }
@@ -163,6 +167,7 @@ impl fmt::Display for BenchError {
             BenchError::Fit(e) => write!(f, "{e}"),
             BenchError::ScaleFactor(e) => write!(f, "{e}"),
             BenchError::Misalignment(e) => write!(f, "{e}"),
+            BenchError::Sensitivity(e) => write!(f, "{e}"),
             BenchError::Parameter(s) => write!(f, "{s}"),
         }
     }
@@ -185,7 +190,8 @@ from_error!(
     Allan(AllanError),
     Fit(FitError),
     ScaleFactor(ScaleFactorError),
-    Misalignment(MisalignmentError)
+    Misalignment(MisalignmentError),
+    Sensitivity(SensitivityError)
 );
 
 /// One trial of a device at a fixed fraction of the limit: the procedure's estimate (SI).
@@ -350,6 +356,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
     let candidates = drift::benches(spec)
         .into_iter()
         .chain(scale_factor::benches(spec))
+        .chain(scale_factor_sensitivity::benches(spec))
         .chain(alignment::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),

@@ -31,7 +31,7 @@ use crate::check::consistency::read::{quantity, sibling, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::{Coefficients, NoiseCoefficients};
 use crate::quantity::format_sig;
-use crate::sim::{Conditions, Orientation, Quantization, RunError, Scene, Simulation};
+use crate::sim::{Conditions, Quantization, RunError, Scene, Simulation};
 use crate::spec::{BlankValue, Filled, Spec};
 
 /// Samples per table revolution of a simulated rate run.
@@ -45,7 +45,7 @@ const FAMILY: u64 = 3;
 
 /// One row of the 12.9.3.1 table.
 #[derive(Clone, Copy, Debug)]
-struct Row {
+pub(super) struct Row {
     /// Signed input rate (rad/s).
     rate: f64,
     /// Revolutions per measurement.
@@ -55,7 +55,7 @@ struct Row {
 }
 
 /// The 12.9.3.1 rows of `spec`.
-fn rows(spec: &Spec) -> Result<Vec<Row>, BenchError> {
+pub(super) fn rows(spec: &Spec) -> Result<Vec<Row>, BenchError> {
     let mut out = Vec::new();
     for f in values(spec, "12.9.3.1", "nominal input rate") {
         let Some(q) = f.value.as_quantity() else {
@@ -97,14 +97,20 @@ fn rows(spec: &Spec) -> Result<Vec<Row>, BenchError> {
     Ok(out)
 }
 
-/// The runs of the series: one per row, then the zero-rate measurement.
-struct Series {
-    scenes: Vec<(Scene, f64)>,
+/// The runs of the series: one per row, then the zero-rate measurement, each with its sample rate.
+pub(super) struct Series {
+    pub(super) scenes: Vec<(Scene, f64)>,
     conditions: Conditions,
 }
 
 impl Series {
     fn new(rows: &[Row], conditions: Conditions) -> Series {
+        Series::tilted(rows, conditions, 0.0)
+    }
+
+    /// 12.9.3.2.2: the series with the table axis tilted from vertical by `tilt` (rad), the
+    /// zero-rate measurement on the tilted table at rest.
+    pub(super) fn tilted(rows: &[Row], conditions: Conditions, tilt: f64) -> Series {
         let duration = |r: &Row| r.revolutions * TAU / r.rate.abs();
         let longest = rows.iter().map(duration).fold(0.0, f64::max);
         let mut scenes: Vec<(Scene, f64)> = rows
@@ -118,16 +124,16 @@ impl Series {
                     measurements: r.measurements,
                     zero_rate_runs: 0,
                     zero_rate_duration: 0.0,
-                    tilt: 0.0,
+                    tilt,
                 };
                 (scene, rate)
             })
             .collect();
-        // The IRA up on a level table, at rest: the mounting of the rate runs without the rotation.
+        // The mounting of the rate runs without the rotation.
         scenes.push((
-            Scene::Drift {
-                orientation: Orientation::IraUp,
-                duration: longest,
+            Scene::Tilt {
+                tilts: vec![tilt],
+                dwell: longest,
             },
             MIN_SAMPLES / longest,
         ));
@@ -135,7 +141,7 @@ impl Series {
     }
 
     /// The samples of one trial of the series.
-    fn samples(&self) -> f64 {
+    pub(super) fn samples(&self) -> f64 {
         self.scenes
             .iter()
             .map(|(scene, rate)| match scene {
@@ -148,13 +154,13 @@ impl Series {
                     let each = revolutions * TAU / rates[0].abs();
                     (each * rate).round() * f64::from(*measurements)
                 }
-                Scene::Drift { duration, .. } => (duration * rate).round(),
+                Scene::Tilt { dwell, .. } => (dwell * rate).round(),
                 _ => 0.0,
             })
             .sum()
     }
 
-    fn simulations(&self, c: &Coefficients) -> Result<Vec<Simulation>, BenchError> {
+    pub(super) fn simulations(&self, c: &Coefficients) -> Result<Vec<Simulation>, BenchError> {
         self.scenes
             .iter()
             .map(|(scene, rate)| {
@@ -172,7 +178,7 @@ impl Series {
 }
 
 /// The measurements of one trial of the series through 12.9.4.
-fn measure(
+pub(super) fn measure(
     simulations: &[Simulation],
     rows: &[Row],
     seed: u64,
