@@ -110,6 +110,44 @@ impl Simulation {
         sample_rate: f64,
         quantization: Quantization,
     ) -> Result<Simulation, SimError> {
+        Simulation::planned(
+            coefficients,
+            scene,
+            conditions,
+            sample_rate,
+            quantization,
+            None,
+        )
+    }
+
+    /// A simulation of `coefficients` in `scene` under `conditions` at this one's sample rate and
+    /// quantization, reusing this one's flicker generator where the record has as many samples (the
+    /// generator's plan depends on the record length alone): a Part II test repeated at other set
+    /// points (12.9.3.2) without planning the generator again.
+    pub fn alike(
+        &self,
+        coefficients: &Coefficients,
+        scene: &Scene,
+        conditions: &Conditions,
+    ) -> Result<Simulation, SimError> {
+        Simulation::planned(
+            coefficients,
+            scene,
+            conditions,
+            self.sample_rate,
+            self.quantization,
+            Some(self),
+        )
+    }
+
+    fn planned(
+        coefficients: &Coefficients,
+        scene: &Scene,
+        conditions: &Conditions,
+        sample_rate: f64,
+        quantization: Quantization,
+        plan: Option<&Simulation>,
+    ) -> Result<Simulation, SimError> {
         coefficients.validate()?;
         if !(sample_rate.is_finite() && sample_rate > 0.0) {
             return Err(SimError::SampleRate { found: sample_rate });
@@ -295,10 +333,14 @@ impl Simulation {
         }
         let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
         let samples: usize = segments.iter().map(|s| s.1).sum();
+        let planned = plan
+            .filter(|p| p.samples() == samples)
+            .and_then(|p| p.flicker.clone());
         let flicker = if c.noise.b > 0.0 {
-            Some(FlickerDesign::MarkovSum(MarkovFlicker::for_record(
-                samples,
-            )?))
+            Some(match planned {
+                Some(design) => design,
+                None => FlickerDesign::MarkovSum(MarkovFlicker::for_record(samples)?),
+            })
         } else {
             None
         };
@@ -543,4 +585,66 @@ pub enum RunError<E> {
     Sim(SimError),
     /// The sink failed (e.g. a write error).
     Sink(E),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::NoiseCoefficients;
+    use crate::sim::Orientation;
+
+    fn record(sim: &Simulation) -> Vec<Sample> {
+        let mut out = Vec::new();
+        sim.run(3, 7, 256, |chunk| {
+            out.extend_from_slice(chunk);
+            Ok::<(), std::convert::Infallible>(())
+        })
+        .map_err(|_| ())
+        .unwrap();
+        out
+    }
+
+    #[test]
+    fn alike_gives_the_record_new_gives() {
+        let mut c = Coefficients::ideal(OutputType::Rate, 1.0);
+        c.noise = NoiseCoefficients {
+            n: 1e-4,
+            b: 1e-5,
+            ..NoiseCoefficients::default()
+        };
+        c.scale_factor_temperature = 1e-5;
+        let at = |temperature_c| Conditions {
+            temperature_c,
+            ..Conditions::default()
+        };
+        let scene = |duration| Scene::Drift {
+            orientation: Orientation::IraUp,
+            duration,
+        };
+        let template = Simulation::new(
+            &c,
+            &scene(100.0),
+            &at(25.0),
+            10.0,
+            Quantization::WhiteAngleNoise,
+        )
+        .unwrap();
+        // Another temperature, the same length: the reused flicker plan is the one new() makes.
+        // Another length: alike plans its own.
+        for (duration, temperature) in [(100.0, 60.0), (250.0, -10.0)] {
+            let fresh = Simulation::new(
+                &c,
+                &scene(duration),
+                &at(temperature),
+                10.0,
+                Quantization::WhiteAngleNoise,
+            )
+            .unwrap();
+            let alike = template
+                .alike(&c, &scene(duration), &at(temperature))
+                .unwrap();
+            assert_eq!(alike.modeled(), fresh.modeled());
+            assert_eq!(record(&alike), record(&fresh));
+        }
+    }
 }

@@ -54,8 +54,8 @@ use crate::check::consistency::read::{quantity, range, rounding_si, show, values
 use crate::device::{Device, SceneParameters};
 use crate::model::Coefficients;
 use crate::quantity::{STANDARD_GRAVITY, format_sig};
-use crate::sim::Conditions;
 use crate::sim::rng::{Stream, generator};
+use crate::sim::{Conditions, Simulation};
 use crate::spec::{BlankValue, Filled, Spec};
 
 const PROCEDURE: &str = "12.9";
@@ -115,6 +115,9 @@ impl Stimulus {
 /// The series repeated at each set point for one device: one trial's procedure.
 struct Repeated {
     coefficients: Coefficients,
+    /// The simulations of each repetition at its nominal set point, whose flicker generators the
+    /// trials' repetitions reuse (the set point does not change a run's length).
+    nominal: Vec<Vec<Simulation>>,
     rows: Vec<Row>,
     conditions: Conditions,
     stimulus: Stimulus,
@@ -130,19 +133,35 @@ struct Repeated {
 }
 
 impl Repeated {
-    /// The series with the actual set point `actual`.
-    fn series(&self, actual: f64) -> Series {
-        match self.stimulus {
-            Stimulus::Temperature => Series::tilted(
-                &self.rows,
+    /// The conditions and the series at the actual set point `actual`.
+    fn series(&self, actual: f64) -> (Conditions, Series) {
+        let (conditions, tilt) = match self.stimulus {
+            Stimulus::Temperature => (
                 Conditions {
                     temperature_c: actual,
                     ..self.conditions.clone()
                 },
                 0.0,
             ),
-            Stimulus::Tilt => Series::tilted(&self.rows, self.conditions.clone(), actual),
-        }
+            Stimulus::Tilt => (self.conditions.clone(), actual),
+        };
+        let series = Series::tilted(&self.rows, conditions.clone(), tilt);
+        (conditions, series)
+    }
+
+    /// The simulations of repetition `k` at the actual set point `actual`.
+    fn simulations(&self, k: usize, actual: f64) -> Result<Vec<Simulation>, BenchError> {
+        let (conditions, series) = self.series(actual);
+        series
+            .scenes
+            .iter()
+            .zip(&self.nominal[k])
+            .map(|((scene, _), nominal)| {
+                nominal
+                    .alike(&self.coefficients, scene, &conditions)
+                    .map_err(BenchError::from)
+            })
+            .collect()
     }
 }
 
@@ -151,13 +170,8 @@ impl Trial for Repeated {
         let mut scale_factors = Vec::with_capacity(self.points.len());
         for (k, p) in self.points.iter().enumerate() {
             let first = scene_id(id, k * self.stride);
-            let series = self.series(p.draw(seed, first));
-            let result = measure(
-                &series.simulations(&self.coefficients)?,
-                &self.rows,
-                seed,
-                first,
-            )?;
+            let simulations = self.simulations(k, p.draw(seed, first))?;
+            let result = measure(&simulations, &self.rows, seed, first)?;
             // 8.3: S = S0·(1 + εK) is input per output; the fitted slope is S0/S.
             scale_factors.push(1.0 / result.scale_factor);
         }
@@ -292,8 +306,9 @@ fn bench<'a>(
         prepare: Box::new(move |f| {
             let mut c = coefficients.clone();
             size(&mut c, f * target, lever);
-            let repeated = Repeated {
+            let mut repeated = Repeated {
                 coefficients: c,
+                nominal: Vec::new(),
                 rows: rows.clone(),
                 conditions: conditions.clone(),
                 stimulus,
@@ -302,12 +317,18 @@ fn bench<'a>(
                 lever,
                 stride,
             };
-            // The simulator's refusal of a repetition stops the bench rather than failing trials.
-            for p in &repeated.points {
-                repeated
-                    .series(p.nominal)
-                    .simulations(&repeated.coefficients)?;
-            }
+            // The simulator's refusal of a repetition stops the bench here rather than failing
+            // every trial.
+            repeated.nominal = repeated
+                .points
+                .iter()
+                .map(|p| {
+                    repeated
+                        .series(p.nominal)
+                        .1
+                        .simulations(&repeated.coefficients)
+                })
+                .collect::<Result<_, _>>()?;
             Ok(Box::new(repeated) as Box<dyn Trial>)
         }),
     })
