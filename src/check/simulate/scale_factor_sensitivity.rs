@@ -338,7 +338,7 @@ fn bench<'a>(
 fn temperature(spec: &Spec) -> Option<Candidate<'_>> {
     let (filled, limit) = quantity(spec, TEMPERATURE, "scale factor change")
         .filter(|(_, q)| q.si_difference() > 0.0)?;
-    let (Some((range_filled, r)), Some((_, reference))) = (
+    let (Some((range_filled, r)), Some((reference_filled, reference))) = (
         range(spec, TEMPERATURE, "temperature range"),
         quantity(spec, TEMPERATURE, "reference temperature"),
     ) else {
@@ -394,7 +394,10 @@ fn temperature(spec: &Spec) -> Option<Candidate<'_>> {
         show(span, unit),
         show(excursion, unit),
     );
-    let mut related = vec![(range_filled, "5.3.2.2.1 temperature range")];
+    let mut related = vec![
+        (reference_filled, "5.3.2.2.1 reference temperature"),
+        (range_filled, "5.3.2.2.1 temperature range"),
+    ];
     related.extend(stated.first().map(|f| (*f, "12.9.3.2.1 test temperatures")));
     Some(bench(
         spec,
@@ -419,7 +422,7 @@ fn temperature(spec: &Spec) -> Option<Candidate<'_>> {
 fn acceleration(spec: &Spec) -> Option<Candidate<'_>> {
     let (filled, limit) = quantity(spec, ACCELERATION, "scale factor change")
         .filter(|(_, q)| q.si_difference() > 0.0)?;
-    let Some((_, a)) =
+    let Some((acceleration_filled, a)) =
         quantity(spec, ACCELERATION, "acceleration").filter(|(_, a)| a.si_difference() > 0.0)
     else {
         return Some(not(
@@ -470,14 +473,11 @@ fn acceleration(spec: &Spec) -> Option<Candidate<'_>> {
         None => "the tilts exact (no tolerance stated)".to_owned(),
     };
     let model = format!(
-        "every stated term at its limit but Sa = f × the limit / {a} along each axis; {drawn}; the 12.9.4.3.2 sensitivity over g·cos θ spanning {} g times {a}; table rate error and alignment not simulated",
+        "every stated term at its limit but Sa = f × the limit / {a} along each axis (the tilted table measures the IRA's; the components across it turn with the table); {drawn}; the 12.9.4.3.2 sensitivity over g·cos θ spanning {} g times {a}; table rate error and alignment not simulated",
         format_sig(span, 3),
     );
-    let related = stated
-        .first()
-        .map(|(f, _)| (*f, "12.9.3.2.2 tilts"))
-        .into_iter()
-        .collect();
+    let mut related = vec![(acceleration_filled, "5.3.2.2.2 acceleration")];
+    related.extend(stated.first().map(|(f, _)| (*f, "12.9.3.2.2 tilts")));
     Some(bench(
         spec,
         limit,
