@@ -27,6 +27,7 @@ pub use error::{QuantityError, UnitError};
 pub use number::{Number, format_shortest, format_sig};
 pub use range::Range;
 pub use statistic::Statistic;
+pub(crate) use table::CELSIUS_OFFSET;
 pub use table::{EARTH_RATE, STANDARD_GRAVITY};
 pub use tolerance::Tolerance;
 pub use unit::Unit;

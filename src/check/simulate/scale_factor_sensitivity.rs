@@ -53,7 +53,7 @@ use crate::analysis::sensitivity::max_change_sensitivity;
 use crate::check::consistency::read::{quantity, range, rounding_si, show, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::Coefficients;
-use crate::quantity::{STANDARD_GRAVITY, format_sig};
+use crate::quantity::{CELSIUS_OFFSET, Quantity, STANDARD_GRAVITY, format_sig};
 use crate::sim::rng::{Stream, generator};
 use crate::sim::{Conditions, Simulation};
 use crate::spec::{BlankValue, Filled, Spec};
@@ -65,8 +65,6 @@ const TEMPERATURE_FAMILY: u64 = 7;
 const ACCELERATION_FAMILY: u64 = 8;
 /// Scenes one trial may have: the scene index has the 20 bits above bit 44 of the trial id.
 const MAX_SCENES: usize = 1 << 20;
-/// Absolute zero on the Celsius scale: the SI temperature of a Celsius value is this above it.
-const ZERO_CELSIUS: f64 = 273.15;
 
 /// One repetition of the series: the set point the reduction reads and the band the actual one is
 /// drawn from.
@@ -239,11 +237,7 @@ fn not<'a>(requirement: &'static str, reason: String) -> Candidate<'a> {
 }
 
 /// The bench of a plan, or why it cannot run.
-fn bench<'a>(
-    spec: &'a Spec,
-    limit: &'a crate::quantity::Quantity,
-    plan: Plan<'a>,
-) -> Candidate<'a> {
+fn bench<'a>(spec: &'a Spec, limit: &'a Quantity, plan: Plan<'a>) -> Candidate<'a> {
     let requirement = plan.requirement;
     let Setup {
         rows,
@@ -363,13 +357,13 @@ fn temperature(spec: &Spec) -> Option<Candidate<'_>> {
             BlankValue::Tolerance(t) => {
                 let (low, high) = t.bounds_si();
                 Some(SetPoint {
-                    nominal: t.nominal.si() - ZERO_CELSIUS,
-                    low: low - ZERO_CELSIUS,
-                    high: high - ZERO_CELSIUS,
+                    nominal: t.nominal.si() - CELSIUS_OFFSET,
+                    low: low - CELSIUS_OFFSET,
+                    high: high - CELSIUS_OFFSET,
                 })
             }
             BlankValue::Quantity(q) => {
-                let c = q.si() - ZERO_CELSIUS;
+                let c = q.si() - CELSIUS_OFFSET;
                 Some(SetPoint {
                     nominal: c,
                     low: c,
