@@ -266,8 +266,8 @@ fn bad_trial_counts_are_usage_errors() {
 }
 
 /// The examples' simulated findings at 100 trials: none is an error. N, Q, the scale factor
-/// tolerance, linearity, asymmetry, misalignment and turn-on time resolve in every example that
-/// states them (r at its floor of 1.22); K, read only in the last octaves of each
+/// tolerance, linearity, asymmetry, temperature change, misalignment and turn-on time resolve in
+/// every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
 /// analytic `testability/drift-record-length` rule also raises.
 #[test]
@@ -284,6 +284,7 @@ fn the_examples_on_the_bench() {
                 "5.3.2",
                 "5.3.2.1.1",
                 "5.3.2.1.2",
+                "5.3.2.2.1",
                 "5.3.4.1",
                 "5.3.6.1",
             ],
@@ -299,6 +300,7 @@ fn the_examples_on_the_bench() {
                 "5.3.2",
                 "5.3.2.1.1",
                 "5.3.2.1.2",
+                "5.3.2.2.1",
                 "5.3.4.1",
                 "5.3.6.1",
             ],
@@ -313,6 +315,7 @@ fn the_examples_on_the_bench() {
                 "5.3.2",
                 "5.3.2.1.1",
                 "5.3.2.1.2",
+                "5.3.2.2.1",
                 "5.3.4.1",
                 "5.3.6.1",
             ],
@@ -349,6 +352,7 @@ fn the_examples_on_the_bench() {
                 "5.3.2",
                 "5.3.2.1.1",
                 "5.3.2.1.2",
+                "5.3.2.2.1",
                 "5.3.4.1",
                 "5.3.6.1",
             ]

@@ -20,6 +20,7 @@ mod coverage;
 mod drift;
 mod resolution;
 mod scale_factor;
+mod scale_factor_sensitivity;
 mod scale_factor_tolerance;
 mod turn_on;
 
@@ -37,6 +38,7 @@ use crate::analysis::allan::AllanError;
 use crate::analysis::allan_fit::FitError;
 use crate::analysis::misalignment::MisalignmentError;
 use crate::analysis::scale_factor::ScaleFactorError;
+use crate::analysis::sensitivity::SensitivityError;
 use crate::device::DeviceError;
 use crate::diagnostic::{self, Diagnostic};
 use crate::quantity::{Quantity, format_sig};
@@ -154,6 +156,8 @@ pub enum BenchError {
     ScaleFactor(ScaleFactorError),
     /// 12.12.4.1: no misalignment.
     Misalignment(MisalignmentError),
+    /// 12.9.4.3: no sensitivity.
+    Sensitivity(SensitivityError),
     /// A stated parameter the procedure needs is missing or unusable.
     Parameter(String),
 }
@@ -167,6 +171,7 @@ impl fmt::Display for BenchError {
             BenchError::Fit(e) => write!(f, "{e}"),
             BenchError::ScaleFactor(e) => write!(f, "{e}"),
             BenchError::Misalignment(e) => write!(f, "{e}"),
+            BenchError::Sensitivity(e) => write!(f, "{e}"),
             BenchError::Parameter(s) => write!(f, "{s}"),
         }
     }
@@ -189,7 +194,8 @@ from_error!(
     Allan(AllanError),
     Fit(FitError),
     ScaleFactor(ScaleFactorError),
-    Misalignment(MisalignmentError)
+    Misalignment(MisalignmentError),
+    Sensitivity(SensitivityError)
 );
 
 impl From<RunError<std::convert::Infallible>> for BenchError {
@@ -379,6 +385,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .chain(scale_factor_tolerance::benches(spec))
         .chain(scale_factor::benches(spec))
         .chain(asymmetry::benches(spec))
+        .chain(scale_factor_sensitivity::benches(spec))
         .chain(alignment::benches(spec))
         .chain(turn_on::benches(spec))
         .filter(|c| match c {

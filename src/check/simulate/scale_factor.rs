@@ -112,6 +112,12 @@ pub(super) struct Series {
 impl Series {
     /// The series of `rows` under `conditions`.
     pub(super) fn new(rows: &[Row], conditions: Conditions) -> Series {
+        Series::tilted(rows, conditions, 0.0)
+    }
+
+    /// 12.9.3.2.2: the series with the table axis tilted from vertical by `tilt` (rad), the
+    /// zero-rate measurement on the tilted table at rest.
+    pub(super) fn tilted(rows: &[Row], conditions: Conditions, tilt: f64) -> Series {
         let runs: Vec<RateRun> = rows
             .iter()
             .map(|r| RateRun {
@@ -141,7 +147,7 @@ impl Series {
                 runs,
                 zero_rate_runs: 1,
                 zero_rate_duration: longest,
-                tilt: 0.0,
+                tilt,
             },
             sample_rate,
             conditions,
@@ -181,6 +187,16 @@ impl Series {
             self.sample_rate,
             Quantization::WhiteAngleNoise,
         )?)
+    }
+
+    /// The simulation of the series for a device with coefficients `c` that reuses the flicker
+    /// plan of `planned`, a simulation of a record of the same length.
+    pub(super) fn simulation_like(
+        &self,
+        planned: &Simulation,
+        c: &Coefficients,
+    ) -> Result<Simulation, BenchError> {
+        Ok(planned.alike(c, &self.scene, &self.conditions)?)
     }
 
     /// One trial of the series through 12.9.4: the mean indicated rate of each measurement
