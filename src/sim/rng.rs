@@ -31,6 +31,9 @@ pub enum Stream {
     /// Q, white angle noise, when N is not given (with N, the two are one moving average drawn
     /// from the N stream; see `noise.rs`).
     Quantization,
+    /// The draws of a test's setup rather than of the gyro's noise: a mounting error within its
+    /// tolerance, a temperature within its set-point tolerance, a turn-on bias (12.11.3).
+    Setup,
     /// The i-th Markov term.
     Markov(usize),
 }
@@ -42,6 +45,7 @@ impl Stream {
             Stream::BiasInstability => 1,
             Stream::RateRandomWalk => 2,
             Stream::Quantization => 3,
+            Stream::Setup => 4,
             Stream::Markov(i) => 6 + i as u64,
         }
     }

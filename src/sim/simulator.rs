@@ -101,6 +101,24 @@ fn probes(segments: &[(Segment, usize)], conditions: &Conditions) -> Vec<Stimulu
     out
 }
 
+/// `v` turned by the rotation vector `r` (axis r/|r|, angle |r|): Rodrigues' formula
+/// v·cos θ + (k × v)·sin θ + k·(k·v)·(1 − cos θ).
+fn rotate(v: [f64; 3], r: [f64; 3]) -> [f64; 3] {
+    let angle = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+    if angle == 0.0 {
+        return v;
+    }
+    let k = r.map(|c| c / angle);
+    let (sin, cos) = angle.sin_cos();
+    let cross = [
+        k[1] * v[2] - k[2] * v[1],
+        k[2] * v[0] - k[0] * v[2],
+        k[0] * v[1] - k[1] * v[0],
+    ];
+    let along = (k[0] * v[0] + k[1] * v[1] + k[2] * v[2]) * (1.0 - cos);
+    [0, 1, 2].map(|i| v[i] * cos + cross[i] * sin + k[i] * along)
+}
+
 impl Simulation {
     /// Builds a simulation of `scene` for a device with `coefficients`, sampled at `sample_rate` Hz.
     pub fn new(
@@ -110,7 +128,34 @@ impl Simulation {
         sample_rate: f64,
         quantization: Quantization,
     ) -> Result<Simulation, SimError> {
+        Simulation::misaligned(
+            coefficients,
+            scene,
+            conditions,
+            sample_rate,
+            quantization,
+            [0.0; 3],
+        )
+    }
+
+    /// Like [`Simulation::new`], with the test fixture turned from its stated mounting by the
+    /// rotation vector `rotation` (rad, in ENU): the mounting error within the orientation tolerance
+    /// of a setup (12.11.3.1). Every axis of every segment's table base turns by it (Rodrigues'
+    /// rotation formula), so the gyro senses the earth rate and gravity of the turned mounting.
+    pub fn misaligned(
+        coefficients: &Coefficients,
+        scene: &Scene,
+        conditions: &Conditions,
+        sample_rate: f64,
+        quantization: Quantization,
+        rotation: [f64; 3],
+    ) -> Result<Simulation, SimError> {
         coefficients.validate()?;
+        if !rotation.iter().all(|v| v.is_finite()) {
+            return Err(SimError::Invalid {
+                what: "the mounting error must be finite",
+            });
+        }
         if !(sample_rate.is_finite() && sample_rate > 0.0) {
             return Err(SimError::SampleRate { found: sample_rate });
         }
@@ -138,7 +183,8 @@ impl Simulation {
         let segments: Vec<(Segment, usize)> = scene
             .segments(conditions)?
             .into_iter()
-            .map(|s| {
+            .map(|mut s| {
+                s.table = s.table.map(|axis| rotate(axis, rotation));
                 let n = (s.duration * sample_rate).round();
                 (s, n)
             })

@@ -12,5 +12,6 @@ mod resonator_rules;
 mod sarif_junit;
 mod schema;
 mod simulate_bench;
+mod simulate_bench_bias;
 mod spec_check;
 mod testability;

@@ -282,7 +282,13 @@ fn the_examples_on_the_bench() {
                 ..Settings::default()
             },
         );
-        let simulated: Vec<&str> = report.results.iter().map(|r| r.requirement).collect();
+        // The bias benches (12.11.4.1.1, 12.11.4.2, 12.11.4.3) are checked in simulate_bench_bias.
+        let simulated: Vec<&str> = report
+            .results
+            .iter()
+            .filter(|r| !r.procedure.starts_with("12.11.4"))
+            .map(|r| r.requirement)
+            .collect();
         assert_eq!(
             simulated,
             [
@@ -298,6 +304,11 @@ fn the_examples_on_the_bench() {
             .diagnostics
             .iter()
             .filter(|d| d.severity == cvgspec::diagnostic::Severity::Error)
+            .filter(|d| {
+                !d.clauses
+                    .iter()
+                    .any(|c| ["12.11.4.1.1", "12.11.4.2", "12.11.4.3.1"].contains(&c.as_str()))
+            })
             .flat_map(|d| d.clauses.first())
             .map(String::as_str)
             .collect();

@@ -15,6 +15,9 @@
 //! their count of passes is kept, which is the same for any number of threads.
 
 mod alignment;
+mod bias;
+mod bias_repeatability;
+mod bias_temperature;
 mod drift;
 mod resolution;
 mod scale_factor;
@@ -351,6 +354,9 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .into_iter()
         .chain(scale_factor::benches(spec))
         .chain(alignment::benches(spec))
+        .chain(bias::benches(spec))
+        .chain(bias_repeatability::benches(spec))
+        .chain(bias_temperature::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),
             Err(n) => verified(n.requirement, n.procedure),

@@ -1,0 +1,243 @@
+//! The bias repeatability of 5.3.3.1.1 on the bench: the stated number of repetitions (12.11.3.2)
+//! of the static run of 12.11.3.1 ([`StaticRun`]), each reduced by 12.11.4.1.1, their spread by
+//! 12.11.4.2 in the statistic the limit is stated as.
+//!
+//! The device: every stated limit; each run turns the gyro on with a bias DF + σ·z (z a standard
+//! normal deviate of the run's setup stream) and is remounted (its own mounting error within the
+//! 12.11.3.1 tolerance), its noise from its own streams, the rate random walk and the ramp again
+//! from zero. σ makes the stated statistic of the device f × the limit:
+//! - 1σ (k σ): σ = f·limit / k; the estimate is k times the sample standard deviation (n − 1) of
+//!   the n biases;
+//! - peak-to-peak (or maximum spread): the device's peak-to-peak is the expected range of n runs,
+//!   d2(n)·σ ([`expected_range`]), so σ = f·limit / d2(n); the estimate is the largest minus the
+//!   smallest of the n biases.
+//!
+//! A document that states no number of repetitions gets a `not_simulated` entry.
+
+use std::sync::Arc;
+
+use rand_distr::{Distribution, StandardNormal};
+
+use super::bias::StaticRun;
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial, scene_id};
+use crate::analysis::sensitivity::spread;
+use crate::check::consistency::read::{count, quantity, values};
+use crate::model::Coefficients;
+use crate::quantity::Statistic;
+use crate::spec::{BlankValue, Spec};
+
+const REQUIREMENT: &str = "5.3.3.1.1";
+const PROCEDURE: &str = "12.11.4.2";
+const FAMILY: u64 = 10;
+/// Most repetitions the bench runs per trial.
+pub const MAX_REPETITIONS: f64 = 1000.0;
+
+/// The expected range of `n` independent standard normal deviates, d2(n) = ∫ [1 − Φ(x)ⁿ −
+/// (1 − Φ(x))ⁿ] dx (Tippett, Biometrika 17, 1925; the d2 constant of control-chart tables), by
+/// Simpson's rule on [−12, 12] with Φ accumulated by Simpson's rule from the normal density.
+pub fn expected_range(n: u32) -> f64 {
+    const STEPS: usize = 24_000;
+    const LOW: f64 = -12.0;
+    let h = 24.0 / STEPS as f64;
+    let density = |x: f64| (-0.5 * x * x).exp() / (std::f64::consts::TAU).sqrt();
+    // Φ at every grid point: Simpson over each pair of half steps.
+    let mut cdf = Vec::with_capacity(STEPS + 1);
+    let mut phi = 0.0f64;
+    cdf.push(phi);
+    for i in 0..STEPS {
+        let a = LOW + i as f64 * h;
+        phi += h / 6.0 * (density(a) + 4.0 * density(a + 0.5 * h) + density(a + h));
+        cdf.push(phi);
+    }
+    let integrand = |p: f64| 1.0 - p.powi(n as i32) - (1.0 - p).powi(n as i32);
+    let mut sum = integrand(cdf[0]) + integrand(cdf[STEPS]);
+    for (i, p) in cdf.iter().enumerate().take(STEPS).skip(1) {
+        sum += if i % 2 == 1 { 4.0 } else { 2.0 } * integrand(*p);
+    }
+    sum * h / 3.0
+}
+
+/// The statistic a repeatability is stated as, as the bench runs it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Repeatability {
+    /// k σ: k times the sample standard deviation.
+    Sigma(f64),
+    /// The largest minus the smallest bias.
+    Range,
+}
+
+impl Repeatability {
+    fn of(statistic: Statistic) -> Option<Repeatability> {
+        Some(match statistic {
+            Statistic::OneSigma => Repeatability::Sigma(1.0),
+            Statistic::TwoSigma => Repeatability::Sigma(2.0),
+            Statistic::ThreeSigma => Repeatability::Sigma(3.0),
+            Statistic::PeakToPeak | Statistic::MaximumSpread => Repeatability::Range,
+            _ => return None,
+        })
+    }
+
+    /// σ of the turn-on bias of a device whose statistic over `n` runs is `value`.
+    fn sigma(self, value: f64, n: u32) -> f64 {
+        match self {
+            Repeatability::Sigma(k) => value / k,
+            Repeatability::Range => value / expected_range(n),
+        }
+    }
+
+    /// 12.11.4.2: the statistic of the biases.
+    fn estimate(self, biases: &[f64]) -> Result<f64, BenchError> {
+        let s = spread(biases).map_err(|e| BenchError::Parameter(e.to_string()))?;
+        Ok(match self {
+            Repeatability::Sigma(k) => k * s.std_dev,
+            Repeatability::Range => s.max_spread,
+        })
+    }
+}
+
+/// One trial: n runs, each turned on and mounted anew.
+struct RepeatabilityTrial {
+    run: Arc<StaticRun>,
+    coefficients: Coefficients,
+    sigma: f64,
+    repetitions: u32,
+    statistic: Repeatability,
+}
+
+impl Trial for RepeatabilityTrial {
+    fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
+        let temperature = self.run.conditions.reference_temperature_c;
+        let mut c = self.coefficients.clone();
+        let biases = (0..self.repetitions as usize)
+            .map(|j| {
+                let id = scene_id(id, j);
+                let (mut setup, rotation) = self.run.setup(seed, id);
+                let z: f64 = StandardNormal.sample(&mut setup);
+                c.bias = self.coefficients.bias + self.sigma * z;
+                self.run.bias(&c, temperature, rotation, seed, id)
+            })
+            .collect::<Result<Vec<f64>, BenchError>>()?;
+        self.statistic.estimate(&biases)
+    }
+}
+
+/// The repeatability bench of `spec`, when 5.3.3.1.1 states a repeatability limit and 12.11.3.1
+/// sets up the run.
+pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
+    let Some((filled, limit)) =
+        quantity(spec, REQUIREMENT, "bias repeatability").filter(|(_, q)| q.si_difference() > 0.0)
+    else {
+        return Vec::new();
+    };
+    if StaticRun::related(spec).is_empty() {
+        return Vec::new();
+    }
+    let not = |reason: String| {
+        vec![Err(NotSimulated {
+            requirement: REQUIREMENT,
+            procedure: PROCEDURE,
+            reason,
+        })]
+    };
+    let stated =
+        values(spec, REQUIREMENT, "repeatability statistic").find_map(|f| match &f.value {
+            BlankValue::Statistic(s) => Some(*s),
+            _ => None,
+        });
+    let Some(statistic) = stated.and_then(Repeatability::of) else {
+        return not(match stated {
+            None => "5.3.3.1.1 states no repeatability statistic (peak-to-peak or 1σ)".to_owned(),
+            Some(s) => format!("a repeatability stated as {s} is not a spread of runs"),
+        });
+    };
+    let repetitions = count(spec, "12.11.3.2", "number of repetitions");
+    let n = match repetitions {
+        None => return not("12.11.3.2 states no number of repetitions".to_owned()),
+        Some((_, n)) if n.fract() == 0.0 && (2.0..=MAX_REPETITIONS).contains(&n) => n as u32,
+        Some((_, n)) => {
+            return not(format!(
+                "{n} repetitions: 12.11.4.2 needs a whole number from 2 to {MAX_REPETITIONS} on the bench"
+            ));
+        }
+    };
+    let run = match StaticRun::from_spec(spec) {
+        Ok(run) => Arc::new(run),
+        Err(e) => return not(e.to_string()),
+    };
+    if run.samples() * f64::from(n) > MAX_TRIAL_SAMPLES {
+        return not(format!(
+            "{n} runs of {} samples exceed the {} samples of one trial",
+            run.samples(),
+            MAX_TRIAL_SAMPLES
+        ));
+    }
+    let value = limit.si_difference();
+    let definition = match statistic {
+        Repeatability::Sigma(_) => "σ".to_owned(),
+        Repeatability::Range => format!(
+            "d2({n})·σ = {}·σ, the expected range of {n} runs",
+            crate::quantity::format_sig(expected_range(n), 4)
+        ),
+    };
+    let model = format!(
+        "{n} runs, each turned on with the bias DF + σ·z and remounted, the stated statistic {definition} at f × the limit; {}",
+        run.model
+    );
+    let mut related = StaticRun::related(spec);
+    if let Some((f, _)) = repetitions {
+        related.push((f, "number of repetitions"));
+    }
+    vec![Ok(Bench {
+        requirement: REQUIREMENT,
+        procedure: PROCEDURE,
+        clauses: &["5.3.3.1.1", "12.11.3.2", "12.11.4.2"],
+        symbol: "bias repeatability",
+        family: FAMILY,
+        filled,
+        limit,
+        related,
+        model,
+        prepare: Box::new(move |f| {
+            Ok(Box::new(RepeatabilityTrial {
+                coefficients: run.coefficients.clone(),
+                run: Arc::clone(&run),
+                sigma: statistic.sigma(f * value, n),
+                repetitions: n,
+                statistic,
+            }) as Box<dyn Trial>)
+        }),
+    })]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn expected_ranges_match_the_exact_value_and_the_tables() {
+        // d2(2) = 2/√π exactly; d2(5) = 2.326, d2(6) = 2.534, d2(10) = 3.078 to the tables' four
+        // digits (half a unit in the last digit).
+        assert!((expected_range(2) - 2.0 / std::f64::consts::PI.sqrt()).abs() < 1e-9);
+        for (n, d2) in [(5, 2.326), (6, 2.534), (10, 3.078)] {
+            assert!((expected_range(n) - d2).abs() <= 5e-4, "d2({n})");
+        }
+    }
+
+    #[test]
+    fn the_statistics_size_the_turn_on_spread() {
+        let range = Repeatability::of(Statistic::PeakToPeak).unwrap();
+        assert_eq!(range, Repeatability::Range);
+        assert!((range.sigma(2.0, 2) - 2.0 / expected_range(2)).abs() < 1e-15);
+        assert_eq!(
+            Repeatability::of(Statistic::OneSigma)
+                .unwrap()
+                .sigma(3.0, 6),
+            3.0
+        );
+        assert_eq!(Repeatability::of(Statistic::Maximum), None);
+        // 1σ: the sample standard deviation of 1, 2, 3 is 1; the range is 2.
+        let biases = [1.0, 2.0, 3.0];
+        assert_eq!(Repeatability::Sigma(1.0).estimate(&biases).unwrap(), 1.0);
+        assert_eq!(Repeatability::Range.estimate(&biases).unwrap(), 2.0);
+    }
+}

@@ -1,0 +1,260 @@
+//! `check --simulate`: the bias (5.3.3.1.1), its repeatability (5.3.3.1.1, 12.11.3.2) and the drift
+//! rate temperature sensitivity (5.3.3.1.2.b, 12.11.3.3.1) on the virtual test bench.
+//!
+//! Every run is seeded, so each assertion is either always or never true for this code; the bounds
+//! below are derived from the fixtures' numbers (stated at each) and sit several standard errors
+//! from what the bench measures.
+
+use cvgspec::check::simulate::{self, Settings, SimulationResult};
+use cvgspec::spec::{self, Limits, Spec};
+use serde_json::Value;
+
+use super::common::{cvgspec, root};
+
+const RESOLVED: &str = "tests/integration/fixtures/simulate/bias-resolved.yaml";
+const UNRESOLVED: &str = "tests/integration/fixtures/simulate/bias-unresolved.yaml";
+
+fn load_text(path: &str, text: &str) -> Spec {
+    spec::load(path, text.as_bytes(), Limits::default())
+        .spec
+        .expect("the document binds")
+}
+
+fn load(path: &str) -> Spec {
+    load_text(path, &std::fs::read_to_string(root().join(path)).unwrap())
+}
+
+fn settings() -> Settings {
+    Settings {
+        trials: 100,
+        ..Settings::default()
+    }
+}
+
+fn find<'a>(results: &'a [SimulationResult], symbol: &str) -> &'a SimulationResult {
+    results
+        .iter()
+        .find(|r| r.symbol == symbol)
+        .unwrap_or_else(|| panic!("{symbol} in {results:?}"))
+}
+
+#[test]
+fn each_unresolvable_requirement_is_an_error_with_its_clauses() {
+    let run = cvgspec(&[
+        "check",
+        "--simulate",
+        "--trials",
+        "100",
+        "--format",
+        "json",
+        UNRESOLVED,
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    let out: Value = serde_json::from_str(&run.stdout).unwrap();
+    let file = &out["files"][0];
+    let found: Vec<&Value> = file["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["code"] == simulate::CODE)
+        .collect();
+    let expected: [(u64, [&str; 3], &[&str]); 3] = [
+        (
+            16,
+            ["5.3.3.1.1", "12.11.3.1", "12.11.4.1.1"],
+            &[
+                "DF limit 0.001 deg/h",
+                "mounting error drawn per run within 10.0 mrad",
+            ],
+        ),
+        (
+            19,
+            ["5.3.3.1.1", "12.11.3.2", "12.11.4.2"],
+            &["bias repeatability limit 1 deg/h", "3 runs, each turned on"],
+        ),
+        (
+            23,
+            ["5.3.3.1.2.b", "12.11.3.3.1", "12.11.4.3.1"],
+            &[
+                "DT limit 0.1 (deg/h)/degC",
+                "2 temperatures (25.0 to 27.0 °C)",
+            ],
+        ),
+    ];
+    assert_eq!(found.len(), expected.len(), "{found:?}");
+    for (d, (line, clauses, texts)) in found.iter().zip(expected) {
+        assert_eq!(d["severity"], "error");
+        assert_eq!(d["line"], line);
+        assert_eq!(d["clauses"], serde_json::json!(clauses));
+        let message = d["message"].as_str().unwrap();
+        for text in texts.iter().chain(&["resolution factor r > 2"]) {
+            assert!(message.contains(text), "{text} in {message}");
+        }
+    }
+    let simulation = file["simulation"].as_array().unwrap();
+    let p = |symbol: &str| -> Vec<f64> {
+        let s = simulation
+            .iter()
+            .find(|s| s["symbol"] == symbol)
+            .unwrap_or_else(|| panic!("{symbol}"));
+        assert!(s["resolution_factor"].is_null(), "{s}");
+        s["pass_probability"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    // DF: the tilt's north component is uniform over a disc of radius R = 0.106 deg/h projected on
+    // a line, of density at most 2/(πR); |DF̂| ≤ 0.001 deg/h then holds with probability at most
+    // 0.004/(πR) = 0.012 at every fraction, far below the 0.95 a pass needs.
+    assert!(p("DF")[0] < 0.2, "{:?}", p("DF"));
+    // Repeatability: three noise-free runs; at twice the limit, s < limit when χ²₂ < 2·(1/2)², with
+    // probability 1 − e^(−1/4) = 0.22 (the 10 mrad mounting adds 0.05 deg/h per run beside σ =
+    // 2 deg/h), far above the 0.05 a sure fail allows.
+    assert!(p("bias repeatability")[3] > 0.1);
+    // DT: the fitted slope is DT·(1 + (u₂ − u₁)/2) with uᵢ uniform on ±2 °C; at twice the limit it
+    // passes when u₂ − u₁ (triangular on ±4 °C) falls in [−3, −1] °C: probability 0.25.
+    assert!(p("DT")[3] > 0.1);
+}
+
+#[test]
+fn a_well_designed_document_passes_the_bias_bench() {
+    let report = simulate::bench(&load(RESOLVED), settings());
+    assert!(report.diagnostics.is_empty(), "{:?}", report.diagnostics);
+    assert!(
+        report.not_simulated.is_empty(),
+        "{:?}",
+        report.not_simulated
+    );
+    let simulated: Vec<(&str, &str)> = report
+        .results
+        .iter()
+        .map(|r| (r.requirement, r.procedure))
+        .collect();
+    assert_eq!(
+        simulated,
+        [
+            ("5.3.3.1.1", "12.11.4.1.1"),
+            ("5.3.3.1.1", "12.11.4.2"),
+            ("5.3.3.1.2.b", "12.11.4.3")
+        ]
+    );
+    // DF: the run mean's σ = N/√T = 0.032 deg/h against 1 deg/h. Repeatability: 100 runs give the
+    // sample σ within ±25 % with probability 1 − P(χ²₉₉ < 63.4) − P(χ²₉₉ > 154.7) > 0.99. DT: the
+    // set-point tolerance moves the slope by 0.5 % (1σ) over 125 °C. Each passes surely at 0.5 and
+    // 0.8 and fails surely at 1.25 and 2: r at the interpolation floor of these fractions.
+    for r in &report.results {
+        assert!(r.resolution_factor.is_some_and(|r| r <= 1.25), "{r:?}");
+        assert!(r.pass_probability[1] >= 0.95 && r.pass_probability[2] <= 0.05);
+    }
+    assert!(
+        find(&report.results, "DF")
+            .model
+            .contains("within 0.100 mrad")
+    );
+}
+
+#[test]
+fn a_document_without_a_repetition_count_lists_the_repeatability_not_simulated() {
+    let text = std::fs::read_to_string(root().join(RESOLVED)).unwrap();
+    let bare = text.replace("        setup:\n          repetitions: 100\n", "");
+    assert_ne!(bare, text);
+    let report = simulate::bench(
+        &load_text("bare.yaml", &bare),
+        Settings {
+            trials: 4,
+            ..Settings::default()
+        },
+    );
+    let n = report
+        .not_simulated
+        .iter()
+        .find(|n| n.procedure == "12.11.4.2")
+        .expect("the repeatability is listed");
+    assert_eq!(n.requirement, "5.3.3.1.1");
+    assert_eq!(n.reason, "12.11.3.2 states no number of repetitions");
+    assert!(report.results.iter().all(|r| r.procedure != "12.11.4.2"));
+}
+
+#[test]
+fn the_bias_bench_is_reproducible() {
+    let spec = load(UNRESOLVED);
+    let settings = Settings {
+        trials: 40,
+        seed: 5,
+    };
+    let zero = |r: Vec<SimulationResult>| {
+        r.into_iter()
+            .map(|r| SimulationResult { seconds: 0.0, ..r })
+            .collect::<Vec<_>>()
+    };
+    let with = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| simulate::bench(&spec, settings))
+    };
+    let (one, two) = (with(1), with(2));
+    assert_eq!(zero(one.results), zero(two.results));
+    assert_eq!(one.diagnostics, two.diagnostics);
+}
+
+/// The examples on the bias bench, at 100 trials. A device at every stated limit has its rate
+/// random walk at the K limit, which moves the mean of a run of length T by σ = K·√(T/3) from the
+/// bias it started with: 82 deg/h over the automotive 8 h run (bias 360 deg/h, repeatability
+/// 30 deg/h 1σ), 6 deg/h over the tactical 12 h run (10 deg/h, 3 deg/h), 0.012 deg/h over the
+/// navigation 100 h run (0.01 deg/h, 0.003 deg/h). No run can then show the repeatability (every
+/// fraction fails), and the tactical and navigation biases and temperature sensitivities (the
+/// runs at each temperature differ by that much) are unresolved.
+#[test]
+fn the_examples_on_the_bias_bench() {
+    for (path, unresolved) in [
+        (
+            "examples/automotive-open-loop-analog.yaml",
+            &["bias repeatability"][..],
+        ),
+        (
+            "examples/navigation-hrg-whole-angle.yaml",
+            &["DF", "bias repeatability", "DT"],
+        ),
+        (
+            "examples/tactical-mems-digital.yaml",
+            &["DF", "bias repeatability", "DT"],
+        ),
+    ] {
+        let report = simulate::bench(&load(path), settings());
+        let ours: Vec<&SimulationResult> = report
+            .results
+            .iter()
+            .filter(|r| r.procedure.starts_with("12.11.4"))
+            .collect();
+        let symbols: Vec<&str> = ours.iter().map(|r| r.symbol).collect();
+        assert_eq!(symbols, ["DF", "bias repeatability", "DT"], "{path}");
+        for r in ours {
+            if unresolved.contains(&r.symbol) {
+                // The run's wander against the limit at half of it: p(0.5) is 0.61 or less (DF
+                // and DT of the tactical gyro, the nearest), far below the 0.95 a resolved
+                // requirement needs.
+                assert!(r.pass_probability[0] < 0.8, "{path}: {r:?}");
+                assert_eq!(r.resolution_factor, None, "{path}: {r:?}");
+            } else {
+                // The automotive DF and DT: the wander is 23 % of the bias limit and the DT slope
+                // is fitted over 125 °C, so half the limit passes (DF: Φ((360 − 200)/82) = 0.97
+                // with the 20 deg/h of the ramp's mean) and twice it fails.
+                assert!(r.pass_probability[0] > 0.8, "{path}: {r:?}");
+                assert!(r.pass_probability[3] <= 0.05, "{path}: {r:?}");
+            }
+        }
+        // The repeatability passes at most when the in-run spread σ_in alone gives a sample σ
+        // below the limit: P(χ²ₙ₋₁ < (n − 1)·(limit/σ_in)²), 0.055 for the tactical gyro (n = 6,
+        // σ_in = 6.1 deg/h with its flicker) and less for the others, so 0.15 is 4 standard errors
+        // of 100 trials above it.
+        let r = find(&report.results, "bias repeatability");
+        assert!(
+            r.pass_probability.iter().all(|p| *p <= 0.15),
+            "{path}: {r:?}"
+        );
+    }
+}
