@@ -213,6 +213,63 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
 mod tests {
     use super::*;
 
+    const PEAK_TO_PEAK: &str = "
+gyro:
+  mode: force-rebalance
+  output: digital
+requirements:
+  scale_factor:
+    ranges:
+      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
+  drift_rate:
+    bias:
+      limit: 10 deg/h
+      repeatability:
+        limit: 1 deg/h
+        statistic: peak-to-peak
+tests:
+  drift_rate_series:
+    bias:
+      classes: [acceptance]
+      repeatability:
+        classes: [acceptance]
+        setup:
+          repetitions: 5
+    setup:
+      orientation: vertical
+      duration: 0.1 h
+      sample_interval: 1 s
+project:
+  latitude: 45 deg
+";
+
+    #[test]
+    fn a_peak_to_peak_device_has_its_expected_range() {
+        let spec = crate::spec::load("t.yaml", PEAK_TO_PEAK.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        let bench = benches(&spec).pop().unwrap().unwrap();
+        assert!(bench.model.contains("d2(5)·σ = 2.326·σ"), "{}", bench.model);
+        let limit = bench.limit.si_difference();
+        let trials = 400u32;
+        for f in [0.5, 2.0] {
+            let trial = (bench.prepare)(f).unwrap();
+            let mean = (0..trials)
+                .map(|t| trial.estimate(11, u64::from(t)).unwrap())
+                .sum::<f64>()
+                / f64::from(trials);
+            // The noise-free runs show the turn-on biases divided by 1 + εK0 (1000 ppm), so the
+            // mean range is f·limit/1.001. The range of 5 normal deviates has a standard deviation
+            // of 0.864σ (the d3 constant), so the mean of 400 ranges has a standard error of
+            // 0.0432σ = 1.9 % of d2(5)·σ; four of them bound it.
+            let expected = f * limit / 1.001;
+            assert!(
+                (mean / expected - 1.0).abs() < 4.0 * 0.864 / 20.0 / 2.326,
+                "f = {f}: {mean} against {expected}"
+            );
+        }
+    }
+
     #[test]
     fn expected_ranges_match_the_exact_value_and_the_tables() {
         // d2(2) = 2/√π exactly; d2(5) = 2.326, d2(6) = 2.534, d2(10) = 3.078 to the tables' four

@@ -165,3 +165,61 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         }),
     })]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const EXACT: &str = "
+gyro:
+  mode: force-rebalance
+  output: digital
+requirements:
+  scale_factor:
+    ranges:
+      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
+  drift_rate:
+    bias:
+      limit: 10 deg/h
+    environmental:
+      temperature:
+        limit: 0.2 (deg/h)/degC
+tests:
+  drift_rate_series:
+    bias:
+      classes: [acceptance]
+      sensitivities:
+        classes: [acceptance]
+        setup:
+          temperature:
+            first: 25 degC ± 0 degC
+            additional:
+              - -40 degC ± 0 degC
+              - 70 degC ± 0 degC
+    setup:
+      orientation: vertical
+      duration: 0.1 h
+      sample_interval: 1 s
+project:
+  latitude: 45 deg
+";
+
+    #[test]
+    fn the_noise_free_device_reports_its_temperature_sensitivity() {
+        let spec = crate::spec::load("t.yaml", EXACT.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        let bench = benches(&spec).pop().unwrap().unwrap();
+        let limit = bench.limit.si_difference();
+        for f in [0.5, 2.0] {
+            let estimate = (bench.prepare)(f).unwrap().estimate(0, 0).unwrap();
+            // 8.3: each run indicates (I + DF + DT·ΔT)/(1 + εK0) with εK0 = 1000 ppm and no εT
+            // stated, so the slope over the exact set points is DT/1.001, to rounding.
+            let expected = f * limit / 1.001;
+            assert!(
+                (estimate / expected - 1.0).abs() < 1e-9,
+                "f = {f}: {estimate} against {expected}"
+            );
+        }
+    }
+}
