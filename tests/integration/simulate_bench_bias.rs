@@ -156,10 +156,12 @@ fn a_well_designed_document_passes_the_bias_bench() {
 }
 
 #[test]
-fn a_document_without_a_repetition_count_lists_the_repeatability_not_simulated() {
+fn a_document_without_repetitions_or_temperatures_lists_those_not_simulated() {
     let text = std::fs::read_to_string(root().join(RESOLVED)).unwrap();
-    let bare = text.replace("        setup:\n          repetitions: 100\n", "");
-    assert_ne!(bare, text);
+    let repetitions = "        setup:\n          repetitions: 100\n";
+    let temperatures = "        setup:\n          temperature:\n            first: 25 degC ± 1 degC\n            additional:\n              - -40 degC ± 1 degC\n              - 85 degC ± 1 degC\n";
+    assert!(text.contains(repetitions) && text.contains(temperatures));
+    let bare = text.replace(repetitions, "").replace(temperatures, "");
     let report = simulate::bench(
         &load_text("bare.yaml", &bare),
         Settings {
@@ -174,7 +176,15 @@ fn a_document_without_a_repetition_count_lists_the_repeatability_not_simulated()
         .expect("the repeatability is listed");
     assert_eq!(n.requirement, "5.3.3.1.1");
     assert_eq!(n.reason, "12.11.3.2 states no number of repetitions");
-    assert!(report.results.iter().all(|r| r.procedure != "12.11.4.2"));
+    let t = report
+        .not_simulated
+        .iter()
+        .find(|n| n.procedure == "12.11.4.3")
+        .expect("the temperature sensitivity is listed");
+    assert_eq!(t.requirement, "5.3.3.1.2.b");
+    assert_eq!(t.reason, "12.11.3.3.1 states no test temperatures");
+    let simulated: Vec<&str> = report.results.iter().map(|r| r.procedure).collect();
+    assert_eq!(simulated, ["12.11.4.1.1"]);
 }
 
 #[test]

@@ -85,15 +85,12 @@ impl Trial for TemperatureTrial {
     }
 }
 
-/// The DT bench of `spec`, when 5.3.3.1.2.b states a limit and 12.11.3.3.1 states temperatures.
+/// The DT bench of `spec`, when 5.3.3.1.2.b states a limit (not simulated without the temperatures
+/// of 12.11.3.3.1).
 pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     let Some((filled, limit)) = quantity(spec, REQUIREMENT, "temperature sensitivity")
         .filter(|(_, q)| q.si_difference() > 0.0)
     else {
-        return Vec::new();
-    };
-    let (first, points) = set_points(spec);
-    let Some(first) = first else {
         return Vec::new();
     };
     let not = |reason: String| {
@@ -102,6 +99,10 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             procedure: PROCEDURE,
             reason,
         })]
+    };
+    let (first, points) = set_points(spec);
+    let Some(first) = first else {
+        return not("12.11.3.3.1 states no test temperatures".to_owned());
     };
     if points
         .iter()
