@@ -350,6 +350,72 @@ project:
   latitude: 30 deg
 ";
 
+    const NOISY: &str = "
+gyro:
+  mode: force-rebalance
+  output: digital
+requirements:
+  scale_factor:
+    ranges:
+      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
+  drift_rate:
+    bias:
+      limit: 1 deg/h
+    random:
+      angle_random_walk:
+        limit: 2 deg/sqrt(h)
+      rate_random_walk:
+        limit: 1 (deg/h)/sqrt(h)
+tests:
+  drift_rate_series:
+    bias:
+      classes: [acceptance]
+    random_drift:
+      angle_random_walk:
+        classes: [acceptance]
+      rate_random_walk:
+        classes: [acceptance]
+    setup:
+      orientation: vertical
+      duration: 4 h
+      sample_interval: 0.1 s
+project:
+  latitude: 45 deg
+";
+
+    #[test]
+    fn the_thinned_run_has_the_spread_of_the_stated_one() {
+        let spec = crate::spec::load("t.yaml", NOISY.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        let run = StaticRun::from_spec(&spec).unwrap();
+        let m = run.samples();
+        assert_eq!(m, SAMPLES);
+        let c = &run.coefficients;
+        let dt = run.interval;
+        let t = run.conditions.reference_temperature_c;
+        // The mean of M samples of white noise of variance N²/Δ, and of the random walk
+        // r(n) = Σ_{i≤n} K·√Δ·w(i) (noise.rs): Σ_n r(n)/M weighs w(i) by (M − i + 1)/M, so its
+        // variance is K²Δ·(M + 1)(2M + 1)/(6M), K²T/3 to O(1/M). Both pass through 1/(1 + εK0).
+        let (n, k) = (c.noise.n, c.noise.k);
+        let variance = (n * n / (m * dt) + k * k * dt * (m + 1.0) * (2.0 * m + 1.0) / (6.0 * m))
+            / 1.001f64.powi(2);
+        let trials = 1000;
+        let estimates: Vec<f64> = (0..trials)
+            .map(|id| run.bias(c, t, [0.0; 3], 3, id).unwrap())
+            .collect();
+        let mean = estimates.iter().sum::<f64>() / trials as f64;
+        let sample =
+            estimates.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / (trials - 1) as f64;
+        // The estimates are Gaussian: their sample variance has a relative standard error of
+        // √(2/999) = 4.5 % and their mean a standard error of √(variance/1000); four of each.
+        assert!(
+            (sample / variance - 1.0).abs() < 4.0 * (2.0 / 999.0f64).sqrt(),
+            "{sample} against {variance}"
+        );
+        assert!((mean - c.bias / 1.001).abs() < 4.0 * (variance / 1000.0).sqrt());
+    }
+
     #[test]
     fn the_noise_free_device_reports_its_bias_and_the_mounting_error() {
         let spec = crate::spec::load("t.yaml", RUN.as_bytes(), Default::default())
