@@ -204,9 +204,22 @@ fn table(path: &str, bench: &Bench, settings: Settings) -> String {
         .iter()
         .map(|f| format!("p({})", format_sig(*f, 3)))
         .collect();
+    // The text columns as wide as their longest entry (at least as wide as their heading).
+    let width = |least: usize, cell: fn(&SimulationResult) -> &str| {
+        bench
+            .results
+            .iter()
+            .map(|r| cell(r).chars().count())
+            .fold(least, usize::max)
+    };
+    let (wc, wq, wp) = (
+        width(10, |r| r.requirement),
+        width(16, |r| r.symbol),
+        width(9, |r| r.procedure),
+    );
     let _ = writeln!(
         s,
-        "  {:<10} {:<16} {:<9} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>7}",
+        "  {:<wc$} {:<wq$} {:<wp$} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6} {:>7}",
         "clause", "quantity", "procedure", head[0], head[1], head[2], head[3], "±se", "r", "time"
     );
     for r in &bench.results {
@@ -221,7 +234,7 @@ fn table(path: &str, bench: &Bench, settings: Settings) -> String {
             .map_or_else(|| "> 2".to_owned(), |r| format!("{r:.2}"));
         let _ = writeln!(
             s,
-            "  {:<10} {:<16} {:<9} {:>6} {:>6} {:>6} {:>6} {:>6.3} {:>6} {:>6.1}s",
+            "  {:<wc$} {:<wq$} {:<wp$} {:>6} {:>6} {:>6} {:>6} {:>6.3} {:>6} {:>6.1}s",
             r.requirement, r.symbol, r.procedure, p[0], p[1], p[2], p[3], se, factor, r.seconds
         );
     }

@@ -268,3 +268,41 @@ fn the_examples_on_the_bias_bench() {
         );
     }
 }
+
+#[test]
+fn the_human_table_aligns_the_longer_names() {
+    let run = cvgspec(&[
+        "check",
+        "--simulate",
+        "--trials",
+        "10",
+        "--color",
+        "never",
+        RESOLVED,
+    ]);
+    let lines: Vec<&str> = run.stdout.lines().collect();
+    let header = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with("clause"))
+        .expect("the table's heading");
+    let column = |line: &str, text: &str| {
+        line.find(text)
+            .unwrap_or_else(|| panic!("{text} in {line}"))
+    };
+    let (quantity, procedure) = (
+        column(lines[header], "quantity"),
+        column(lines[header], "procedure"),
+    );
+    for (symbol, name) in [
+        ("DF", "12.11.4.1.1"),
+        ("bias repeatability", "12.11.4.2"),
+        ("DT", "12.11.4.3"),
+    ] {
+        let row = lines[header + 1..]
+            .iter()
+            .find(|l| l.contains(name))
+            .unwrap_or_else(|| panic!("{name} in {}", run.stdout));
+        assert_eq!(column(row, symbol), quantity, "{row}");
+        assert_eq!(column(row, name), procedure, "{row}");
+    }
+}

@@ -21,7 +21,9 @@
 //! values; the ramp's mean is R·T/2; the random walk's mean has variance K²T/3·(1 + O(1/M)) for M
 //! samples; the flicker generator's plateau reaches the record's largest cluster time at any
 //! interval, so the slow poles that make the flicker term's run mean are kept. A Markov term is
-//! kept exact by sampling at least eight times per correlation time (up to [`HARD_CAP`] samples).
+//! sampled at least eight times per correlation time Tc (up to [`HARD_CAP`] samples): the variance
+//! of the mean of its point samples at interval Δ is that of the continuous mean times
+//! x·coth x, x = Δ/(2Tc), within 0.2 % for Δ ≤ Tc/8.
 
 use std::f64::consts::TAU;
 use std::sync::Arc;
