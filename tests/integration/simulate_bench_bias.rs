@@ -306,3 +306,57 @@ fn the_human_table_aligns_the_longer_names() {
         assert_eq!(column(row, name), procedure, "{row}");
     }
 }
+
+/// A bias limit of 2 deg/h beside an angle random walk of 1 deg/√h over a 1 h run.
+const GAUSSIAN: &str = "
+gyro:
+  mode: force-rebalance
+  output: digital
+requirements:
+  scale_factor:
+    ranges:
+      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
+  drift_rate:
+    bias:
+      limit: 2 deg/h
+      sign: plus-minus
+    random:
+      angle_random_walk:
+        limit: 1 deg/sqrt(h)
+tests:
+  drift_rate_series:
+    bias:
+      classes: [acceptance]
+    setup:
+      orientation: vertical
+      duration: 1 h
+      sample_interval: 1 s
+project:
+  latitude: 45 deg
+";
+
+#[test]
+fn the_bias_pass_probabilities_are_those_of_the_run_mean() {
+    let report = simulate::bench(
+        &load_text("gaussian.yaml", GAUSSIAN),
+        Settings {
+            trials: 400,
+            ..Settings::default()
+        },
+    );
+    let df = find(&report.results, "DF");
+    assert!(
+        df.model.contains("random drift N at the stated limits"),
+        "{}",
+        df.model
+    );
+    // DF̂ = f·2 deg/h/(1 + εK0) + e with e normal of σ = N/√T = 1 deg/h, so
+    // p(f) = Φ(2 − 2f) − Φ(−2 − 2f) (the 1000 ppm εK0 moves it by less than 0.001):
+    // Φ(1) − Φ(−3), Φ(0.4) − Φ(−3.6), Φ(−0.5) − Φ(−4.5), Φ(−2) − Φ(−6) from the normal table.
+    let exact = [0.8400, 0.6553, 0.3085, 0.0228];
+    for (p, q) in df.pass_probability.iter().zip(exact) {
+        // Four standard errors √(q(1 − q)/400) of 400 trials.
+        let se = (q * (1.0 - q) / 400.0f64).sqrt();
+        assert!((p - q).abs() <= 4.0 * se, "{p} against {q}: {df:?}");
+    }
+}
