@@ -244,15 +244,17 @@ fn the_examples_on_the_bias_bench() {
         assert_eq!(symbols, ["DF", "bias repeatability", "DT"], "{path}");
         for r in ours {
             if unresolved.contains(&r.symbol) {
-                // The run's wander against the limit at half of it: p(0.5) is 0.61 or less (DF
-                // and DT of the tactical gyro, the nearest), far below the 0.95 a resolved
-                // requirement needs.
-                assert!(r.pass_probability[0] < 0.8, "{path}: {r:?}");
+                // The run's wander against the limit at half of it. The nearest is the tactical
+                // DF: 5 deg/h + Da·g = 0.2 deg/h (+ R·T/2 = 3 deg/h where R is stated) beside
+                // σ = 6.1 deg/h passes within ±10 deg/h with Φ(4.8/6.1) − Φ(−15.2/6.1) = 0.78 at
+                // most, 3 standard errors of 100 trials below 0.9 and far below the 0.95 a
+                // resolved requirement needs.
+                assert!(r.pass_probability[0] < 0.9, "{path}: {r:?}");
                 assert_eq!(r.resolution_factor, None, "{path}: {r:?}");
             } else {
                 // The automotive DF and DT: the wander is 23 % of the bias limit and the DT slope
-                // is fitted over 125 °C, so half the limit passes (DF: Φ((360 − 200)/82) = 0.97
-                // with the 20 deg/h of the ramp's mean) and twice it fails.
+                // is fitted over 125 °C, so half the limit passes (DF: Φ((360 − 180 − 20)/82) =
+                // 0.97 with the 20 deg/h of a stated ramp's mean, 0.99 without) and twice it fails.
                 assert!(r.pass_probability[0] > 0.8, "{path}: {r:?}");
                 assert!(r.pass_probability[3] <= 0.05, "{path}: {r:?}");
             }
