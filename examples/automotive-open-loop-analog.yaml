@@ -12,9 +12,10 @@
 # - scale factor tolerance ±3 % is the total budget: temperature 15 000 ppm + linearity 3000 ppm +
 #   asymmetry 3000 ppm + repeatability 3000 ppm + stability 2000 ppm = 2.6 %;
 # - bias ±360 °/h (0.1 °/s) includes the temperature sensitivity 4 (°/h)/°C over ±62.5 °C about
-#   22.5 °C (±250 °/h) and run-to-run repeatability 30 °/h (1σ);
-# - the Allan-variance minimum (bias instability 15 °/h) of this gyro sits near τ ≈ 20–100 s; a 2 h
-#   static record gives ≥ 70 independent clusters at 100 s (≈ 8 % ADEV confidence);
+#   22.5 °C (±250 °/h); the run-to-run repeatability is 250 °/h (1σ) over ten runs, because a gyro at
+#   the K limit of 50 (°/h)/√h wanders by K·√(T/3) ≈ 80 °/h within each 8 h run (check --simulate);
+# - the Allan-variance minimum (bias instability 15 °/h) of this gyro sits near τ ≈ 20–100 s; an 8 h
+#   static record gives ≥ 280 independent clusters at 100 s (≈ 4 % ADEV confidence);
 # - open loop: the sense mode is separated from the drive by 1.2 kHz (mode split) and the output is
 #   filtered at 50 Hz; the vibration sensitivities at the drive, pickoff and difference frequencies
 #   of 5.3.3.1.2 g) to i) therefore apply;
@@ -165,7 +166,7 @@ requirements:
         limit: 5 (deg/h)/h
         period: 2 h
       repeatability:
-        limit: 30 deg/h
+        limit: 250 deg/h
         statistic: 1-sigma
     environmental:
       acceleration:
@@ -697,7 +698,7 @@ tests:
       repeatability:
         classes: [sample]
         setup:
-          repetitions: 5
+          repetitions: 10
       sensitivities:
         classes: [acceptance]
         setup:
@@ -734,7 +735,7 @@ tests:
     repeatability:
       classes: [qualification]
       setup:
-        repetitions: 5
+        repetitions: 10
     sensitivities:
       classes: [qualification]
     setup:

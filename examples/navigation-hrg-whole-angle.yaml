@@ -15,8 +15,12 @@
 # - scale factor tolerance ±20 ppm (a geometric, wave-pattern factor of about 0.277 for n = 2, trimmed
 #   and compensated) covers temperature 5 ppm + linearity 2 ppm + asymmetry 1 ppm + repeatability
 #   2 ppm + stability 1 ppm; the 0.5 ppm rate-table accuracy keeps the test four times better;
-# - bias ±0.01 °/h includes the ambient temperature sensitivity 5e-5 (°/h)/°C over ±55.5 °C about
-#   15.5 °C (±0.0028 °/h) under the internal temperature control, and 0.003 °/h (1σ) repeatability;
+# - bias ±0.015 °/h includes the ambient temperature sensitivity 2e-4 (°/h)/°C over ±55.5 °C about
+#   15.5 °C (±0.011 °/h) under the internal temperature control, and 0.01 °/h (1σ) repeatability;
+#   `check --simulate` set these: in a 100 h run the flicker floor alone scatters each run's mean
+#   bias by thousandths of a °/h, so tighter bias, repeatability (10 runs) or temperature slopes
+#   (five temperatures) could not be told from twice their value, and a K or R large enough for
+#   the run to resolve would move the bias by more than its limit (neither is stated);
 # - the Allan-variance floor (bias instability 0.003 °/h) sits near τ ≈ 1–10 h, where the ARW term is
 #   N/√τ = 0.0007 °/h at 1 h; a 100 h static record at 1 s gives ≥ 10 independent clusters at 10 h;
 # - Q = 1.0e7 at 4998 Hz gives a ring-down time constant Q/(π f) ≈ 637 s, above the 300 s run-down
@@ -174,20 +178,20 @@ requirements:
     systematic:
       compensation: internal
     bias:
-      limit: 0.01 deg/h
+      limit: 0.015 deg/h
       sign: plus-minus
       trend:
         limit: 0.0002 (deg/h)/h
         period: 100 h
       repeatability:
-        limit: 0.003 deg/h
+        limit: 0.01 deg/h
         statistic: 1-sigma
     environmental:
       acceleration:
         limit: 0.002 deg/h
         acceleration: 98.1 m/s^2
       temperature:
-        limit: 0.00005 (deg/h)/degC
+        limit: 0.0002 (deg/h)/degC
       temperature_gradient:
         limit: 0.005 (deg/h)/(degC/m)
       temperature_ramp:
@@ -225,15 +229,17 @@ requirements:
       bias_instability:
         limit: 0.003 deg/h
       rate_random_walk:
-        # 0.0005 was first written here; testability/drift-record-length showed a 100 h run cannot
-        # resolve it (r = 3.0), so the limit is what the 12.11 run can verify.
-        limit: 0.002 (deg/h)/sqrt(h)
+        applicable: false
+        reason: >-
+          Not stated: the 100 h drift run resolves K only from about 0.002 (deg/h)/sqrt(h) up (check
+          finds r = 3 at 0.0005), and a gyro at such a K would wander by K·sqrt(T/3) = 0.012 deg/h over
+          the run, more than the bias limit allows (check --simulate); the bias trend, repeatability and
+          instability limits bound the slow drift instead.
       ramp:
         applicable: false
         reason: >-
-          Not stated: with K at its limit, rate random walk hides a ramp of 0.0002 (deg/h)/h at every cluster
-          time of the 100 h drift run, so 12.11 could not verify it (cvgspec check --simulate found
-          devices at twice such a limit passing); slow drift is bounded by the bias trend of 5.3.3.1.1.
+          Not stated: a ramp of 0.0002 (deg/h)/h would move the bias by R·T/2 = 0.01 deg/h over the
+          100 h drift run, most of the bias limit; the bias trend of 5.3.3.1.1 bounds slow drift.
       quantization:
         limit: 0.2 arcsec
       markov:
@@ -742,7 +748,7 @@ tests:
       repeatability:
         classes: [acceptance]
         setup:
-          repetitions: 5
+          repetitions: 10
       sensitivities:
         classes: [qualification]
         setup:
@@ -766,8 +772,6 @@ tests:
         classes: [acceptance]
       bias_instability:
         classes: [acceptance]
-      rate_random_walk:
-        classes: [qualification]
     setup:
       axis: ira
       orientation: vertical
@@ -781,7 +785,7 @@ tests:
     repeatability:
       classes: [qualification]
       setup:
-        repetitions: 5
+        repetitions: 10
     sensitivities:
       classes: [qualification]
     setup:

@@ -31,11 +31,12 @@ pub enum Stream {
     /// Q, white angle noise, when N is not given (with N, the two are one moving average drawn
     /// from the N stream; see `noise.rs`).
     Quantization,
+    /// The draws of a test's setup rather than of the gyro's noise: a mounting error within its
+    /// tolerance, a set point within its tolerance (a 12.9.3.2.1 chamber temperature, a 12.11.3.3.1
+    /// stabilization temperature), a turn-on bias (12.11.3).
+    Setup,
     /// The i-th Markov term.
     Markov(usize),
-    /// A test condition's set point error within its stated tolerance (a stimulus drawn once per
-    /// trial, e.g. a 12.9.3.2.1 chamber temperature), not a noise term.
-    SetPoint,
 }
 
 impl Stream {
@@ -45,7 +46,7 @@ impl Stream {
             Stream::BiasInstability => 1,
             Stream::RateRandomWalk => 2,
             Stream::Quantization => 3,
-            Stream::SetPoint => 4,
+            Stream::Setup => 4,
             Stream::Markov(i) => 6 + i as u64,
         }
     }

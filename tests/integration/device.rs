@@ -56,10 +56,11 @@ fn stated() -> [Stated; 3] {
             file: "navigation-hrg-whole-angle.yaml",
             s0: 0.0001 * DEG,
             tolerance: 20e-6,
-            df: 0.01 * DEG / HOUR,
+            df: 0.015 * DEG / HOUR,
             n: 0.0007 * DEG / 60.0,
             b: 0.003 * DEG / HOUR,
-            k: 0.002 * DEG / HOUR / 60.0,
+            // no K is stated (a K the 100 h run could resolve would move the bias too far)
+            k: 0.0,
             q: 0.2 * DEG / HOUR,
             alpha: 100e-6,
         },
@@ -67,7 +68,7 @@ fn stated() -> [Stated; 3] {
             file: "tactical-mems-digital.yaml",
             s0: 0.25 * DEG / HOUR,
             tolerance: 0.003,
-            df: 10.0 * DEG / HOUR,
+            df: 25.0 * DEG / HOUR,
             n: 0.15 * DEG / 60.0,
             b: 0.8 * DEG / HOUR,
             k: 3.0 * DEG / HOUR / 60.0,
@@ -88,7 +89,10 @@ fn coefficients_are_the_stated_limits_in_si() {
         close(c.bias, s.df, "DF");
         close(c.noise.n, s.n, "N");
         close(c.noise.b, s.b, "B");
-        close(c.noise.k, s.k, "K");
+        assert_eq!(c.noise.k == 0.0, s.k == 0.0, "K stated or not");
+        if s.k > 0.0 {
+            close(c.noise.k, s.k, "K");
+        }
         assert_eq!(c.noise.q == 0.0, s.q == 0.0, "Q stated or not");
         if s.q > 0.0 {
             close(c.noise.q, s.q, "Q");
@@ -116,7 +120,7 @@ fn coefficients_are_the_stated_limits_in_si() {
     let c = device("tactical-mems-digital.yaml").coefficients;
     close(c.scale_factor_temperature, 1500e-6 / 62.5, "εT");
     close(c.drift_acceleration[0], 2.0 * DEG / HOUR / 98.1, "Da");
-    close(c.drift_temperature, 0.05 * DEG / HOUR, "DT");
+    close(c.drift_temperature, 0.25 * DEG / HOUR, "DT");
 }
 
 #[test]
@@ -133,7 +137,7 @@ fn eval_spec_gives_the_hand_computed_output() {
     let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
     // 8.3 digital form by hand, in deg/h and ppm: ΔT = 60 − 22.5 = 37.5 K, a = 9.80665 m/s^2.
     let a = 9.80665;
-    let rate = 36000.0 + 10.0 + 0.05 * 37.5 + 2.0 * a / 98.1;
+    let rate = 36000.0 + 25.0 + 0.25 * 37.5 + 2.0 * a / 98.1;
     let eps = 3000e-6 + 1500e-6 / 62.5 * 37.5 + 100e-6 * a / 98.1 + 200e-6 / 2.0;
     let output = rate / (1.0 + eps) / 0.25;
     assert_eq!(v["output"]["unit"], "LSB");

@@ -16,6 +16,9 @@
 
 mod alignment;
 mod asymmetry;
+mod bias;
+mod bias_repeatability;
+mod bias_temperature;
 mod coverage;
 mod drift;
 mod resolution;
@@ -262,7 +265,6 @@ fn trial_id(family: u64, fraction: usize, trial: u32) -> u64 {
 }
 
 /// The trial id of scene `scene` of a procedure with several scenes.
-#[allow(dead_code)] // unused since the 12.9 series became one record; kept for benches with several runs
 pub(super) fn scene_id(id: u64, scene: usize) -> u64 {
     id | ((scene as u64) << 44)
 }
@@ -388,6 +390,9 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .chain(scale_factor_sensitivity::benches(spec))
         .chain(alignment::benches(spec))
         .chain(turn_on::benches(spec))
+        .chain(bias::benches(spec))
+        .chain(bias_repeatability::benches(spec))
+        .chain(bias_temperature::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),
             Err(n) => verified(n.requirement, n.procedure),

@@ -84,7 +84,7 @@ impl SetPoint {
         if self.low == self.high {
             return self.low;
         }
-        let u: f64 = generator(seed, id, Stream::SetPoint).random();
+        let u: f64 = generator(seed, id, Stream::Setup).random();
         self.low + (self.high - self.low) * u
     }
 }
