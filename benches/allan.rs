@@ -70,10 +70,23 @@ fn run<T: Sample>(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[T], label: &
             ((p.avar - r) / r).abs()
         })
         .fold(0.0f64, f64::max);
+    // single calls with a pause between them, as a program analysing one record makes them
+    let mut single: Vec<f64> = (0..11)
+        .map(|_| {
+            let start = std::time::Instant::now();
+            black_box(overlapping_allan_variance(black_box(rate), 0.01, &TauSet::Octave).unwrap());
+            let t = start.elapsed().as_secs_f64();
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            t
+        })
+        .collect();
+    single.sort_by(f64::total_cmp);
     println!(
-        "adev_octave {label}: {} tau, max relative error vs double-double {max_err:.2e} ({} tau checked)",
+        "adev_octave {label}: {} tau, max relative error vs double-double {max_err:.2e} ({} tau checked); 11 single calls: best {:.1} ms, median {:.1} ms",
         avar.points.len(),
-        checked.len()
+        checked.len(),
+        single[0] * 1e3,
+        single[5] * 1e3
     );
     group.throughput(Throughput::Elements(m as u64));
     group.bench_with_input(BenchmarkId::from_parameter(label), rate, |bch, r| {

@@ -38,6 +38,8 @@ use super::compensated::CompensatedSum;
 pub const BLOCK: usize = 16384;
 /// Cluster sizes evaluated per parallel pass (bounds the memory of per-block partial sums).
 const TAU_BATCH: usize = 64;
+/// The record is centred on the mean of every this many samples.
+const OFFSET_STRIDE: usize = 64;
 
 /// Which cluster times τ = n·T0 to evaluate.
 #[derive(Clone, Debug, PartialEq)]
@@ -234,13 +236,16 @@ impl BlockSums {
     fn new<T: Sample>(rate: &[T]) -> Self {
         let m = rate.len();
         let first = rate[0].to_f64();
-        // any constant centres the record; the mean keeps the local sums small, and plain block sums
-        // are accurate enough for it
-        let raw_block_sums: Vec<f64> = rate
-            .par_chunks(BLOCK)
-            .map(|c| sum4(c.iter().map(|v| v.to_f64() - first)))
-            .collect();
-        let offset = super::compensated::sum(raw_block_sums.iter().copied()) / m as f64;
+        // any constant centres the record; the mean of every OFFSET_STRIDE-th sample keeps the local
+        // sums as small as the mean of all would (its error is far below the spread of a block's
+        // samples) and reads an eighth of the record's cache lines
+        let offset = super::compensated::mean(
+            &rate
+                .iter()
+                .step_by(OFFSET_STRIDE)
+                .map(|v| v.to_f64() - first)
+                .collect::<Vec<f64>>(),
+        );
         let mut local = huge_page_buffer(m + 1);
         let y = |v: &T| (v.to_f64() - first) - offset;
         // L(b·BLOCK + j) sums the block's samples before j; each block's chain runs on over its
@@ -501,15 +506,6 @@ fn huge_page_buffer(len: usize) -> Vec<f64> {
         }
     }
     buffer
-}
-
-/// A plain sum with four accumulators (vectorizable; error ~ε·√(len/4) relative).
-fn sum4(values: impl Iterator<Item = f64>) -> f64 {
-    let mut acc = [0.0f64; 4];
-    for (i, v) in values.enumerate() {
-        acc[i % 4] += v;
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
 
 #[cfg(test)]
