@@ -9,17 +9,18 @@
 //!
 //! # Numerics
 //! A constant rate does not change σ², so the samples are centred first (on the first sample, then on
-//! the compensated mean of the differences): a bias a million times the noise leaves exact differences,
-//! and a constant record gives exact zeros. Running sums are never carried across the record: the
-//! prefix sums P(i) = Σ_{j<i} y_j are held as compensated (double-double) checkpoint sums C at the
-//! start of every block of [`BLOCK`] samples plus local sums L from that start, so rounding does not
-//! accumulate with M. Each second difference P(k+2n) − 2P(k+n) + P(k) is formed from the three local
-//! sums and the checkpoints' combination C2 − 2C1 + C0, which is evaluated in double-double once per
-//! block and cluster size (zero when the three points lie in one block).
+//! the compensated mean of the differences at every 64th sample): a bias a million times the noise
+//! leaves exact differences, and a constant record gives exact zeros. Running sums are never carried
+//! across the record: the prefix sums P(i) = Σ_{j<i} y_j are held as compensated (double-double)
+//! checkpoint sums C at the start of every block of [`BLOCK`] samples plus local sums L from that
+//! start, so rounding does not accumulate with M; each checkpoint adds the block's own chain total,
+//! so C and L describe one chain. Each second difference P(k+2n) − 2P(k+n) + P(k) is formed from the
+//! three local sums and the checkpoints' combination C2 − 2C1 + C0, a double-double pair evaluated
+//! once per block and cluster size (zero when the three points lie in one block).
 //!
 //! # Cost
-//! One pass over the record for the checkpoints and one for the local sums (parallel over blocks);
-//! then M second differences per τ, each three loads, three subtractions, a square and an add (four
+//! One pass over the record for the local sums and the block totals (parallel over blocks); then M
+//! second differences per τ, each three loads, three subtractions, a square and an add (four
 //! f64 per AVX register where the CPU has it, else two). Memory: the input plus one f64 per sample for
 //! the local sums (80 MB for 10^7 samples, 800 MB for 10^8), in huge pages where Linux allows.
 //! Blocks run in parallel with rayon and their partial sums are added in block order, so the result
