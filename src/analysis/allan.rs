@@ -308,7 +308,7 @@ impl BlockSums {
         let blocks = self.samples.div_ceil(BLOCK);
         let partials: Vec<Vec<f64>> = (0..blocks)
             .into_par_iter()
-            .map(|b| ns.iter().map(|&n| self.block_sum(b, n)).collect())
+            .map(|b| self.block_sums(b, ns))
             .collect();
         (0..ns.len())
             .map(|t| {
@@ -321,16 +321,53 @@ impl BlockSums {
             .collect()
     }
 
+    /// The contributions of block `b` for every cluster size of `ns`. Where `ns` holds n and 2n
+    /// with 4n < BLOCK, the terms of both whose points all lie in block b are summed in one pass
+    /// over four windows instead of two passes over three.
+    fn block_sums(&self, b: usize, ns: &[usize]) -> Vec<f64> {
+        let s0 = b * BLOCK;
+        let count = |n: usize| (self.samples + 1 - 2 * n).saturating_sub(s0).min(BLOCK);
+        let mut out = vec![0.0; ns.len()];
+        let mut from = vec![0usize; ns.len()];
+        let mut paired = vec![false; ns.len()];
+        for i in 0..ns.len() {
+            let n = ns[i];
+            if paired[i] || 4 * n >= BLOCK {
+                continue;
+            }
+            let Some(i2) = (i + 1..ns.len()).find(|&k| ns[k] == 2 * n && !paired[k]) else {
+                continue;
+            };
+            let end = count(n).min(count(2 * n)).min(BLOCK - 4 * n);
+            if end == 0 {
+                continue;
+            }
+            let w = |off: usize| &self.local[s0 + off..s0 + off + end];
+            let (a, c) = sum_sq_pair(w(0), w(n), w(2 * n), w(4 * n));
+            out[i] = a;
+            out[i2] = c;
+            from[i] = end;
+            from[i2] = end;
+            paired[i] = true;
+            paired[i2] = true;
+        }
+        for ((o, &n), &lo) in out.iter_mut().zip(ns).zip(&from) {
+            *o += self.block_sum(b, n, lo);
+        }
+        out
+    }
+
     /// The contribution of the second differences of cluster size `n` starting in block `b`:
     /// Σ_j (P(s2 + j) − 2 P(s1 + j) + P(s0 + j))² with s0 = b·BLOCK, s1 = s0 + n, s2 = s0 + 2n. The
     /// range of j is cut where s1 + j or s2 + j enters a new block, so that in each piece the three
     /// checkpoints are constant and their combination C2 − 2C1 + C0 is one double-double constant.
-    fn block_sum(&self, b: usize, n: usize) -> f64 {
+    /// from the term j = `lo` on.
+    fn block_sum(&self, b: usize, n: usize, lo: usize) -> f64 {
         let s0 = b * BLOCK;
         let count = (self.samples + 1 - 2 * n).saturating_sub(s0).min(BLOCK);
         let starts = [s0, s0 + n, s0 + 2 * n];
         let mut total = 0.0;
-        let mut j = 0;
+        let mut j = lo;
         while j < count {
             let end = starts
                 .iter()
@@ -443,10 +480,58 @@ fn sum_sq_portable<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: (f6
     finish::<ADD_K>(acc, rest, k)
 }
 
+/// The sums of [`sum_sq`] (k = 0) for cluster sizes n and 2n at once, from the windows at 0, n, 2n
+/// and 4n: Σ ((w2 − w1) − (w1 − w0))² and Σ ((w4 − w2) − (w2 − w0))², each with its own eight
+/// accumulators as in [`sum_sq`]; AVX where the CPU has it, with the same bits.
+fn sum_sq_pair(w0: &[f64], w1: &[f64], w2: &[f64], w4: &[f64]) -> (f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX (checked just above), the only requirement of `avx::sum_sq_pair`.
+        return unsafe { avx::sum_sq_pair(w0, w1, w2, w4) };
+    }
+    sum_sq_pair_portable(w0, w1, w2, w4)
+}
+
+/// The first `whole` values of `w` as chunks of eight.
+fn lane_chunks(w: &[f64], whole: usize) -> &[[f64; LANES]] {
+    w[..whole].as_chunks().0
+}
+
+/// The values of `w` from `whole` on.
+fn lane_rest(w: &[f64], whole: usize) -> &[f64] {
+    &w[whole..]
+}
+
+fn sum_sq_pair_portable(w0: &[f64], w1: &[f64], w2: &[f64], w4: &[f64]) -> (f64, f64) {
+    let len = w0.len();
+    let whole = len - len % LANES;
+    let mut acc1 = [0.0f64; LANES];
+    let mut acc2 = [0.0f64; LANES];
+    let chunks = |w| lane_chunks(w, whole);
+    for (((a, b), c), e) in chunks(w0)
+        .iter()
+        .zip(chunks(w1))
+        .zip(chunks(w2))
+        .zip(chunks(w4))
+    {
+        for l in 0..LANES {
+            let d1 = second_difference::<false>(a[l], b[l], c[l], (0.0, 0.0));
+            let d2 = second_difference::<false>(a[l], c[l], e[l], (0.0, 0.0));
+            acc1[l] += d1 * d1;
+            acc2[l] += d2 * d2;
+        }
+    }
+    let rest = |w| &lane_rest(w, whole)[..len - whole];
+    (
+        finish::<false>(acc1, (rest(w0), rest(w1), rest(w2)), (0.0, 0.0)),
+        finish::<false>(acc2, (rest(w0), rest(w2), rest(w4)), (0.0, 0.0)),
+    )
+}
+
 /// [`sum_sq`] on AVX registers: accumulators 0–3 in one register, 4–7 in another.
 #[cfg(target_arch = "x86_64")]
 mod avx {
-    use super::{LANES, chunks, finish};
+    use super::{LANES, chunks, finish, lane_chunks, lane_rest};
     use std::arch::x86_64::{
         __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd,
         _mm256_storeu_pd, _mm256_sub_pd,
@@ -477,12 +562,49 @@ mod avx {
                 *acc = _mm256_add_pd(*acc, _mm256_mul_pd(d, d));
             }
         }
+        finish::<ADD_K>(spill(&acc), rest, k)
+    }
+
+    /// The eight accumulators of two registers, in lane order.
+    #[target_feature(enable = "avx")]
+    fn spill(acc: &[__m256d; 2]) -> [f64; LANES] {
         let mut out = [0.0f64; LANES];
         for (h, acc) in acc.iter().enumerate() {
             // SAFETY: `out` holds eight f64, so the four at 4·h are in bounds.
             unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(4 * h), *acc) };
         }
-        finish::<ADD_K>(out, rest, k)
+        out
+    }
+
+    #[target_feature(enable = "avx")]
+    pub(super) fn sum_sq_pair(w0: &[f64], w1: &[f64], w2: &[f64], w4: &[f64]) -> (f64, f64) {
+        let len = w0.len();
+        let whole = len - len % LANES;
+        let chunks = |w| lane_chunks(w, whole);
+        let mut acc1 = [_mm256_setzero_pd(); 2];
+        let mut acc2 = [_mm256_setzero_pd(); 2];
+        for (((a, b), c), e) in chunks(w0)
+            .iter()
+            .zip(chunks(w1))
+            .zip(chunks(w2))
+            .zip(chunks(w4))
+        {
+            for h in 0..2 {
+                // SAFETY: each chunk holds eight f64, so the four at 4·h are in bounds; an
+                // unaligned load has no other requirement.
+                let [a, b, c, e]: [__m256d; 4] =
+                    [a, b, c, e].map(|w| unsafe { _mm256_loadu_pd(w.as_ptr().add(4 * h)) });
+                let d1 = _mm256_sub_pd(_mm256_sub_pd(c, b), _mm256_sub_pd(b, a));
+                let d2 = _mm256_sub_pd(_mm256_sub_pd(e, c), _mm256_sub_pd(c, a));
+                acc1[h] = _mm256_add_pd(acc1[h], _mm256_mul_pd(d1, d1));
+                acc2[h] = _mm256_add_pd(acc2[h], _mm256_mul_pd(d2, d2));
+            }
+        }
+        let rest = |w| &lane_rest(w, whole)[..len - whole];
+        (
+            finish::<false>(spill(&acc1), (rest(w0), rest(w1), rest(w2)), (0.0, 0.0)),
+            finish::<false>(spill(&acc2), (rest(w0), rest(w2), rest(w4)), (0.0, 0.0)),
+        )
     }
 }
 
@@ -560,6 +682,16 @@ mod tests {
                 };
                 assert_eq!(fast.to_bits(), portable.to_bits(), "len {len}, k {k:?}");
             }
+            let (a, b, c) = (&w0[..len], &w1[..len], &w2[..len]);
+            let e: Vec<f64> = c.iter().map(|v| 0.5 * v).collect();
+            // SAFETY: AVX is present (checked above).
+            let fast = unsafe { avx::sum_sq_pair(a, b, c, &e) };
+            let portable = sum_sq_pair_portable(a, b, c, &e);
+            assert_eq!(fast.0.to_bits(), portable.0.to_bits(), "pair, len {len}");
+            assert_eq!(fast.1.to_bits(), portable.1.to_bits(), "pair, len {len}");
+            // the pair's sums are the two single sums
+            assert_eq!(portable.0, sum_sq_portable::<false>(a, b, c, (0.0, 0.0)));
+            assert_eq!(portable.1, sum_sq_portable::<false>(a, c, &e, (0.0, 0.0)));
         }
     }
 
