@@ -21,7 +21,8 @@
 //! # Cost
 //! One pass over the record for the local sums and the block totals (parallel over blocks); then M
 //! second differences per τ, each three loads, three subtractions, a square and an add (four
-//! f64 per AVX register where the CPU has it, else two). Memory: the input plus one f64 per sample for
+//! f64 per AVX register where the CPU has it, else two; octave pairs n, 2n share one pass of four
+//! loads where all their points lie in one block). Memory: the input plus one f64 per sample for
 //! the local sums (80 MB for 10^7 samples, 800 MB for 10^8), in huge pages where Linux allows.
 //! Blocks run in parallel with rayon and their partial sums are added in block order, so the result
 //! is the same for any number of threads.
