@@ -333,6 +333,12 @@ pub const RULES: &[Rule] = &[
         "the earth rate left by the orientation tolerance is not small against the bias limit (r > 2 error, r > 1.25 warning)",
     ),
     rule(
+        "testability/drift-bias-wander",
+        Error,
+        "5.3.3.1.1, 12.11.3.1, 12.11.4.1.1, 5.3.3.2.c, 5.3.3.2.d",
+        "the run mean that 12.11.4.1.1 takes as the bias moves by more than the bias limit allows for a gyro at the K and R limits (1.645·K·√(T/3) + R·T/2; r > 2 error, r > 1.25 warning)",
+    ),
+    rule(
         "testability/drift-record-length",
         Error,
         "12.11.3.1, 12.11.4.1.2, 5.3.3.2.a, 5.3.3.2.b, 5.3.3.2.c",

@@ -64,6 +64,35 @@ fn earth_rate_reliability_and_sample_rate() {
     assert_eq!(severity, "warning");
 }
 
+#[test]
+fn a_rate_random_walk_moves_the_run_mean_past_the_bias_limit() {
+    // K·√(T/3) = 3 × √(12/3) = 6 deg/h; 1.645 × 6 = 9.87 deg/h of a 10 deg/h limit:
+    // r = 10/(10 − 9.87) = 76 > 2
+    let found = findings("bias-wander.yaml");
+    let (message, clauses, severity, line) = parts(only(&found, "testability/drift-bias-wander"));
+    assert_eq!(severity, "error");
+    assert_eq!(line, 6);
+    for c in ["5.3.3.1.1", "12.11.3.1", "12.11.4.1.1", "5.3.3.2.c"] {
+        assert!(clauses.contains(&c.to_owned()), "{c} in {clauses:?}");
+    }
+    for text in [
+        "1.645 × 6.00 deg/h",
+        "= 9.87 deg/h (95 %)",
+        "99 % of the limit",
+        "> 2",
+    ] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+    // the same run against 40 deg/h: r = 40/(40 − 9.87) = 1.33, a warning
+    let found = findings("bias-wander-loose.yaml");
+    let (message, _, severity, _) = parts(only(&found, "testability/drift-bias-wander"));
+    assert_eq!(severity, "warning");
+    assert!(message.contains("r = 1.33"), "{message}");
+    // without K or R the rule has nothing to weigh
+    let found = findings("drift-record-short.yaml");
+    assert!(all(&found, "testability/drift-bias-wander").is_empty());
+}
+
 /// The findings of one code, in document order.
 fn all<'a>(found: &'a [serde_json::Value], code: &str) -> Vec<&'a serde_json::Value> {
     found.iter().filter(|d| d["code"] == code).collect()

@@ -66,6 +66,75 @@ pub fn earth_rate(spec: &Spec) -> Vec<Diagnostic> {
     vec![locate(d, af, &related)]
 }
 
+/// 12.11.4.1.1 against 5.3.3.1.1: the bias is the mean of the 12.11.3.1 run, and a gyro at the K
+/// limit of 5.3.3.2.c (and the R limit of 5.3.3.2.d) moves that mean away from the bias it turned on
+/// with. A rate random walk started at zero has a run mean of variance K²T/3 over a record of T; a
+/// ramp R moves it by R·T/2. As a 95 % error beside the limit (linear sum): 1.645·K·√(T/3) + R·T/2,
+/// whose resolution factor is that of a systematic error of that size.
+pub fn bias_wander(spec: &Spec) -> Vec<Diagnostic> {
+    let (Some((lf, limit)), Some((tf, duration))) = (
+        quantity(spec, "5.3.3.1.1", "bias"),
+        quantity(spec, "12.11.3.1", "record length"),
+    ) else {
+        return Vec::new();
+    };
+    let k = quantity(spec, "5.3.3.2.c", "K").filter(|(_, q)| q.si_difference() > 0.0);
+    let r = quantity(spec, "5.3.3.2.d", "R").filter(|(_, q)| q.si_difference() > 0.0);
+    if k.is_none() && r.is_none() {
+        return Vec::new();
+    }
+    let t = duration.si_difference();
+    let wander = k.map_or(0.0, |(_, k)| k.si_difference() * (t / 3.0).sqrt());
+    let ramp = r.map_or(0.0, |(_, r)| r.si_difference() * t / 2.0);
+    let error = 1.645 * wander + ramp;
+    let unit = &limit.unit;
+    let mut terms = Vec::new();
+    if let Some((kf, kq)) = k {
+        terms.push(format!(
+            "1.645 × K·√(T/3) = 1.645 × {} with K = {kq} {}",
+            show(wander, unit),
+            cite(kf)
+        ));
+    }
+    if let Some((rf, rq)) = r {
+        terms.push(format!(
+            "R·T/2 = {} with R = {rq} {}",
+            show(ramp, unit),
+            cite(rf)
+        ));
+    }
+    let message = format!(
+        "bias limit {limit} {} is not resolved by the mean of the {duration} drift run {}: a gyro at the stated random drift limits moves the run mean from its turn-on bias by {} = {} (95 %), {:.0} % of the limit; this takes the 12.11.4.1.1 bias as the run mean",
+        cite(lf),
+        cite(tf),
+        terms.join(" + "),
+        show(error, unit),
+        100.0 * error / limit.si_difference(),
+    );
+    let Some(d) = judge(
+        "testability/drift-bias-wander",
+        super::systematic_resolution(error, limit.si_difference()),
+        message,
+    ) else {
+        return Vec::new();
+    };
+    let mut related = vec![(tf, "record length")];
+    if let Some((kf, _)) = k {
+        related.push((kf, "K limit"));
+    }
+    if let Some((rf, _)) = r {
+        related.push((rf, "R limit"));
+    }
+    let d = d.clauses([
+        "5.3.3.1.1",
+        "12.11.3.1",
+        "12.11.4.1.1",
+        "5.3.3.2.c",
+        "5.3.3.2.d",
+    ]);
+    vec![locate(d, lf, &related)]
+}
+
 /// One random drift coefficient: its Allan deviation term (12.11.4.1.2; the forms of IEEE Std
 /// 952-1997 Annex C): σ²(τ) = N²/τ, (2 ln 2/π)·B², K²·τ/3.
 #[derive(Clone, Copy)]

@@ -21,8 +21,9 @@ pub const WARNING_FACTOR: f64 = 1.25;
 
 /// Every testability finding of a specification.
 pub fn check(spec: &Spec) -> Vec<Diagnostic> {
-    let rules: [fn(&Spec) -> Vec<Diagnostic>; 13] = [
+    let rules: [fn(&Spec) -> Vec<Diagnostic>; 14] = [
         drift::earth_rate,
+        drift::bias_wander,
         drift::record_length,
         drift::sample_rate,
         alignment::fixture,
