@@ -241,13 +241,11 @@ impl BlockSums {
         // any constant centres the record; the mean of every OFFSET_STRIDE-th sample keeps the local
         // sums as small as the mean of all would (its error is far below the spread of a block's
         // samples) and reads an eighth of the record's cache lines
-        let offset = super::compensated::mean(
-            &rate
-                .iter()
+        let offset = super::compensated::sum(
+            rate.iter()
                 .step_by(OFFSET_STRIDE)
-                .map(|v| v.to_f64() - first)
-                .collect::<Vec<f64>>(),
-        );
+                .map(|v| v.to_f64() - first),
+        ) / m.div_ceil(OFFSET_STRIDE) as f64;
         let mut local = huge_page_buffer(m + 1);
         let y = |v: &T| (v.to_f64() - first) - offset;
         // L(b·BLOCK + j) sums the block's samples before j; each block's chain runs on over its

@@ -153,6 +153,21 @@ impl NoiseCoefficients {
             && self.q == 0.0
             && self.markov.is_empty()
     }
+
+    /// The symbols of the Allan-variance coefficients that are given, in the order N, B, K, R, Q.
+    pub fn given_symbols(&self) -> Vec<&'static str> {
+        [
+            ("N", self.n),
+            ("B", self.b),
+            ("K", self.k),
+            ("R", self.r),
+            ("Q", self.q),
+        ]
+        .into_iter()
+        .filter(|(_, v)| *v > 0.0)
+        .map(|(s, _)| s)
+        .collect()
+    }
 }
 
 /// The dynamic response of the gyro to input rate, used by the transfer function test (12.15):

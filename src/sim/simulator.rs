@@ -128,14 +128,13 @@ impl Simulation {
         sample_rate: f64,
         quantization: Quantization,
     ) -> Result<Simulation, SimError> {
-        Simulation::planned(
+        Simulation::misaligned(
             coefficients,
             scene,
             conditions,
             sample_rate,
             quantization,
             [0.0; 3],
-            None,
         )
     }
 

@@ -23,7 +23,7 @@
 use std::f64::consts::TAU;
 
 use super::scale_factor::{Row, SeriesTrial, describe, setup};
-use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, Trial, not_simulated};
 use crate::analysis::scale_factor::ScaleFactorResult;
 use crate::check::consistency::read::{quantity, values};
 use crate::quantity::format_sig;
@@ -71,13 +71,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     else {
         return Vec::new();
     };
-    let not = |reason: String| {
-        vec![Err(NotSimulated {
-            requirement: REQUIREMENT,
-            procedure: PROCEDURE,
-            reason,
-        })]
-    };
+    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
     let (rows, series, base) = match setup(spec) {
         Ok(s) => s,
         Err(e) => return not(e.to_string()),

@@ -31,7 +31,7 @@ use std::sync::Arc;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardUniform};
 
-use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, Trial, not_simulated};
 use crate::analysis::bias::{self as analysis, drift_bias};
 use crate::check::consistency::read::quantity;
 use crate::device::{Device, SceneParameters};
@@ -66,17 +66,7 @@ fn analysis_orientation(o: Orientation) -> analysis::Orientation {
 /// The stated terms of the device's random drift, K and R said to start from zero.
 fn terms(c: &Coefficients) -> String {
     let noise = &c.noise;
-    let stated: Vec<&str> = [
-        ("N", noise.n),
-        ("B", noise.b),
-        ("K", noise.k),
-        ("R", noise.r),
-        ("Q", noise.q),
-    ]
-    .iter()
-    .filter(|(_, v)| *v > 0.0)
-    .map(|(s, _)| *s)
-    .collect();
+    let stated = noise.given_symbols();
     let mut text = if stated.is_empty() {
         "no random drift stated".to_owned()
     } else {
@@ -292,11 +282,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     let run = match StaticRun::from_spec(spec) {
         Ok(run) => Arc::new(run),
         Err(e) => {
-            return vec![Err(NotSimulated {
-                requirement: REQUIREMENT,
-                procedure: PROCEDURE,
-                reason: e.to_string(),
-            })];
+            return not_simulated(REQUIREMENT, PROCEDURE, e.to_string());
         }
     };
     let df = limit.si_difference().abs();

@@ -19,7 +19,7 @@ use std::sync::Arc;
 use rand_distr::{Distribution, StandardNormal};
 
 use super::bias::StaticRun;
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial, scene_id};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated, scene_id};
 use crate::analysis::sensitivity::spread;
 use crate::check::consistency::read::{count, quantity, values};
 use crate::model::Coefficients;
@@ -132,13 +132,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     if StaticRun::related(spec).is_empty() {
         return Vec::new();
     }
-    let not = |reason: String| {
-        vec![Err(NotSimulated {
-            requirement: REQUIREMENT,
-            procedure: PROCEDURE,
-            reason,
-        })]
-    };
+    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
     let stated =
         values(spec, REQUIREMENT, "repeatability statistic").find_map(|f| match &f.value {
             BlankValue::Statistic(s) => Some(*s),

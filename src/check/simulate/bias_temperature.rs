@@ -18,7 +18,7 @@ use std::sync::Arc;
 use rand_distr::{Distribution, StandardUniform};
 
 use super::bias::StaticRun;
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial, scene_id};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated, scene_id};
 use crate::analysis::sensitivity::least_squares_sensitivity;
 use crate::check::consistency::read::{quantity, values};
 use crate::model::Coefficients;
@@ -93,13 +93,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     else {
         return Vec::new();
     };
-    let not = |reason: String| {
-        vec![Err(NotSimulated {
-            requirement: REQUIREMENT,
-            procedure: PROCEDURE,
-            reason,
-        })]
-    };
+    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
     let (first, points) = set_points(spec);
     let Some(first) = first else {
         return not("12.11.3.3.1 states no test temperatures".to_owned());

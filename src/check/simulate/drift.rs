@@ -190,21 +190,9 @@ impl DriftRun {
         } else {
             String::new()
         };
-        let noise = &device.coefficients.noise;
-        let stated_terms: Vec<&str> = [
-            ("N", noise.n),
-            ("B", noise.b),
-            ("K", noise.k),
-            ("R", noise.r),
-            ("Q", noise.q),
-        ]
-        .iter()
-        .filter(|(_, v)| *v > 0.0)
-        .map(|(s, _)| *s)
-        .collect();
         let model = format!(
             "random drift {} at the stated limits, the one under test at f × its limit{reduced}",
-            stated_terms.join(", ")
+            device.coefficients.noise.given_symbols().join(", ")
         );
         Ok(DriftRun {
             coefficients: device.coefficients,

@@ -27,13 +27,13 @@
 
 use std::f64::consts::TAU;
 
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated};
 use crate::analysis::scale_factor::{RateMeasurement, ScaleFactorResult, scale_factor};
 use crate::check::consistency::read::{quantity, sibling, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::{Coefficients, NoiseCoefficients};
 use crate::quantity::format_sig;
-use crate::sim::{Conditions, Quantization, RateRun, RunError, Scene, Simulation};
+use crate::sim::{Conditions, Quantization, RateRun, Scene, Simulation};
 use crate::spec::{BlankValue, Spec};
 
 /// Samples per table revolution of a simulated rate run.
@@ -208,20 +208,15 @@ impl Series {
         id: u64,
     ) -> Result<ScaleFactorResult, BenchError> {
         let mut sums = vec![(0.0f64, 0usize); self.inputs.len()];
-        simulation
-            .run(seed, id, 4096, |chunk| {
-                for s in chunk {
-                    if let Some(sum) = sums.get_mut(s.segment as usize) {
-                        sum.0 += s.rate;
-                        sum.1 += 1;
-                    }
+        simulation.run(seed, id, 4096, |chunk| {
+            for s in chunk {
+                if let Some(sum) = sums.get_mut(s.segment as usize) {
+                    sum.0 += s.rate;
+                    sum.1 += 1;
                 }
-                Ok::<(), std::convert::Infallible>(())
-            })
-            .map_err(|e| match e {
-                RunError::Sim(e) => BenchError::Sim(e),
-                RunError::Sink(never) => match never {},
-            })?;
+            }
+            Ok::<(), std::convert::Infallible>(())
+        })?;
         let points: Vec<RateMeasurement> = sums
             .iter()
             .zip(&self.inputs)
@@ -325,11 +320,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     let (rows, series, mut base) = match setup(spec) {
         Ok(s) => s,
         Err(e) => {
-            return vec![Err(NotSimulated {
-                requirement: REQUIREMENT,
-                procedure: PROCEDURE,
-                reason: e.to_string(),
-            })];
+            return not_simulated(REQUIREMENT, PROCEDURE, e.to_string());
         }
     };
     // Held at nominal: the asymmetry's kink at zero rate would add to the fit residuals.

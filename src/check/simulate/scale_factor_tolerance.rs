@@ -19,7 +19,7 @@
 //! tolerance's.
 
 use super::scale_factor::{SeriesTrial, describe, setup};
-use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use super::{Bench, BenchError, Candidate, Trial, not_simulated};
 use crate::analysis::scale_factor::ScaleFactorResult;
 use crate::check::consistency::read::values;
 use crate::quantity::Tolerance;
@@ -80,13 +80,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     else {
         return Vec::new();
     };
-    let not = |reason: String| {
-        vec![Err(NotSimulated {
-            requirement: REQUIREMENT,
-            procedure: PROCEDURE,
-            reason,
-        })]
-    };
+    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
     let verdict = Verdict::new(tolerance);
     if !(verdict.upper > 0.0 && verdict.nominal > 0.0 && verdict.to_limit.is_finite()) {
         return not(format!(
