@@ -2,6 +2,9 @@
 //! (400 MB instead of 800), and, printed beside it, the largest relative error against a double-double evaluation of the definition (streamed, so
 //! it needs no copy of the record).
 //!
+//! The f64 records are also timed through the owned form, which turns a record the caller hands over
+//! into its work buffer (the copy it is handed is made outside the timing).
+//!
 //! Run: `cargo bench --bench allan -- --warm-up-time 1 --measurement-time 3`
 //! One core: `RAYON_NUM_THREADS=1 cargo bench --bench allan -- ...`
 
@@ -9,10 +12,12 @@ use std::hint::black_box;
 
 use criterion::measurement::WallTime;
 use criterion::{
-    BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
+    BatchSize, BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
 };
 use cvgspec::analysis::Sample;
-use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance};
+use cvgspec::analysis::allan::{
+    TauSet, overlapping_allan_variance, overlapping_allan_variance_owned,
+};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -94,6 +99,41 @@ fn run<T: Sample>(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[T], label: &
     });
 }
 
+/// The owned form on a copy of the record made outside the timing, as a program hands over the record
+/// it has read; its result must have the borrowing form's bits, so its error is the same.
+fn run_owned(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[f64], label: &str) {
+    let borrowed = overlapping_allan_variance(rate, 0.01, &TauSet::Octave).unwrap();
+    let mut single: Vec<f64> = (0..11)
+        .map(|_| {
+            let record = rate.to_vec();
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            let start = std::time::Instant::now();
+            let owned = overlapping_allan_variance_owned(black_box(record), 0.01, &TauSet::Octave);
+            let t = start.elapsed().as_secs_f64();
+            assert_eq!(
+                owned.unwrap(),
+                borrowed,
+                "the owned form must give the borrowing form's bits"
+            );
+            t
+        })
+        .collect();
+    single.sort_by(f64::total_cmp);
+    println!(
+        "adev_octave_owned {label}: same bits as the borrowing form; 11 single calls: best {:.1} ms, median {:.1} ms",
+        single[0] * 1e3,
+        single[5] * 1e3
+    );
+    group.throughput(Throughput::Elements(rate.len() as u64));
+    group.bench_with_input(BenchmarkId::new("owned", label), rate, |bch, r| {
+        bch.iter_batched(
+            || r.to_vec(),
+            |record| overlapping_allan_variance_owned(record, 0.01, &TauSet::Octave).unwrap(),
+            BatchSize::PerIteration,
+        )
+    });
+}
+
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("adev_octave");
     // ten samples per size: the machine is shared, and the spread is reported
@@ -101,6 +141,7 @@ fn bench(c: &mut Criterion) {
     for m in [1_000_000usize, 10_000_000] {
         let rate: Vec<f64> = record(m).collect();
         run(&mut group, &rate, &format!("{m}_f64"));
+        run_owned(&mut group, &rate, &format!("{m}_f64"));
     }
     let rate: Vec<f32> = record(100_000_000).map(|v| v as f32).collect();
     run(&mut group, &rate, "100000000_f32");

@@ -20,10 +20,14 @@
 //!
 //! # Cost
 //! One pass over the record for the local sums and the block totals (parallel over blocks); then M
-//! second differences per τ, each three loads, three subtractions, a square and an add (four
-//! f64 per AVX register where the CPU has it, else two; octave pairs n, 2n share one pass of four
-//! loads where all their points lie in one block). Memory: the input plus one f64 per sample for
-//! the local sums (80 MB for 10^7 samples, 800 MB for 10^8), in huge pages where Linux allows.
+//! second differences per τ, each three subtractions and a fused multiply-add (four f64 per AVX
+//! register where the CPU has AVX and FMA). Octave sizes n, 2n, 4n share one pass over the windows
+//! at 0, n, 2n, 4n, 8n (five loads for three terms) where all lie in the block or n is a whole
+//! number of blocks; for 10^7 samples the second kind halves the traffic from memory, which bounds
+//! the large τ, while the small τ are bound by the adds. Cost grows as M·(number of τ).
+//! Memory: [`overlapping_allan_variance_owned`] turns the caller's record into the local sums in
+//! place (nothing beside it); [`overlapping_allan_variance`] copies the samples into one f64 each
+//! (80 MB for 10^7 samples, 800 MB for 10^8), in huge pages where Linux allows.
 //! Blocks run in parallel with rayon and their partial sums are added in block order, so the result
 //! is the same for any number of threads.
 
@@ -193,6 +197,8 @@ pub fn cluster_sizes(samples: usize, tau0: f64, taus: &TauSet) -> Result<Vec<usi
 }
 
 /// 12.11.4.1.2 b) The overlapping Allan variance of rate samples `rate` taken every `tau0` seconds.
+/// The samples are copied into a work buffer of one f64 each; [`overlapping_allan_variance_owned`]
+/// works in the memory of a record the caller hands over instead.
 pub fn overlapping_allan_variance<T: Sample>(
     rate: &[T],
     tau0: f64,
@@ -200,8 +206,27 @@ pub fn overlapping_allan_variance<T: Sample>(
 ) -> Result<AllanVariance, AllanError> {
     check_record(rate)?;
     let ns = cluster_sizes(rate.len(), tau0, taus)?;
-    let record = BlockSums::new(rate);
-    let m = rate.len();
+    let mut work = huge_page_buffer(rate.len());
+    work.extend(rate.iter().map(|v| v.to_f64()));
+    Ok(allan_points(&BlockSums::new(work), tau0, &ns))
+}
+
+/// [`overlapping_allan_variance`] of a record handed over by the caller: the local sums overwrite the
+/// samples in place, so the record is neither copied nor doubled in memory. The result has the same
+/// bits as the borrowing form.
+pub fn overlapping_allan_variance_owned(
+    rate: Vec<f64>,
+    tau0: f64,
+    taus: &TauSet,
+) -> Result<AllanVariance, AllanError> {
+    check_record(&rate)?;
+    let ns = cluster_sizes(rate.len(), tau0, taus)?;
+    Ok(allan_points(&BlockSums::new(rate), tau0, &ns))
+}
+
+/// σ²(τ) = Σ (S_B − S_A)² / (2 n² (M + 1 − 2n)) for each cluster size of `ns`.
+fn allan_points(record: &BlockSums, tau0: f64, ns: &[usize]) -> AllanVariance {
+    let m = record.samples;
     let mut points = Vec::with_capacity(ns.len());
     for batch in ns.chunks(TAU_BATCH) {
         let sums = record.sums_of_squared_differences(batch);
@@ -215,19 +240,21 @@ pub fn overlapping_allan_variance<T: Sample>(
             });
         }
     }
-    Ok(AllanVariance {
+    AllanVariance {
         samples: m,
         tau0,
         points,
-    })
+    }
 }
 
 /// The prefix sums P(i) = Σ_{j<i} y_j (i = 0…M) of the centred record y, held as
 /// P(i) = C(i / BLOCK) + L(i): compensated checkpoint sums C at block starts and local sums L from the
 /// start of each block.
 struct BlockSums {
-    /// L(i) for i = 0…M (zero at every block start).
+    /// L(i) for i = 0…M − 1 (zero at every block start), in the memory the samples came in.
     local: Vec<f64>,
+    /// L(M), the one local sum past the record's last sample.
+    last: f64,
     /// C(b) = Σ_{j < b·BLOCK} y_j as a double-double pair, b = 0…⌈M / BLOCK⌉.
     checkpoints: Vec<(f64, f64)>,
     /// M.
@@ -235,120 +262,151 @@ struct BlockSums {
 }
 
 impl BlockSums {
-    fn new<T: Sample>(rate: &[T]) -> Self {
-        let m = rate.len();
-        let first = rate[0].to_f64();
+    /// Turns the samples of `record` into local sums, in place.
+    fn new(mut local: Vec<f64>) -> Self {
+        let m = local.len();
+        let first = local[0];
         // any constant centres the record; the mean of every OFFSET_STRIDE-th sample keeps the local
         // sums as small as the mean of all would (its error is far below the spread of a block's
         // samples) and reads an eighth of the record's cache lines
-        let offset = super::compensated::sum(
-            rate.iter()
-                .step_by(OFFSET_STRIDE)
-                .map(|v| v.to_f64() - first),
-        ) / m.div_ceil(OFFSET_STRIDE) as f64;
-        let mut local = huge_page_buffer(m + 1);
-        let y = |v: &T| (v.to_f64() - first) - offset;
-        // L(b·BLOCK + j) sums the block's samples before j; each block's chain runs on over its
-        // last sample to the block total, from which the checkpoints are built, so that
-        // C(b + 1) − C(b) is exactly the chain the local sums of block b come from. Two blocks per
-        // loop, so that two dependency chains are in flight.
+        let offset =
+            super::compensated::sum(local.iter().step_by(OFFSET_STRIDE).map(|v| v - first))
+                / m.div_ceil(OFFSET_STRIDE) as f64;
+        let y = |v: f64| (v - first) - offset;
+        // an exclusive scan: L(b·BLOCK + j) sums the block's samples before j, so each slot takes the
+        // running sum before its own sample is added; the chain runs on over the block's last sample
+        // to the block total, from which the checkpoints are built, so that C(b + 1) − C(b) is exactly
+        // the chain the local sums of block b come from. Two blocks per loop keep two dependency
+        // chains in flight.
         let totals: Vec<[f64; 2]> = local
             .par_chunks_mut(2 * BLOCK)
-            .enumerate()
-            .map(|(pair, out)| {
-                let start = 2 * pair * BLOCK;
-                let (out1, out2) = out.split_at_mut(BLOCK.min(out.len()));
-                let block = |from: usize| &rate[from.min(m)..(from + BLOCK).min(m)];
-                let (x1, x2) = (block(start), block(start + BLOCK));
-                let (n1, n2) = (out1.len() - 1, out2.len().saturating_sub(1));
+            .map(|pair| {
+                let (x1, x2) = pair.split_at_mut(BLOCK.min(pair.len()));
+                let (head, tail) = x1.split_at_mut(x2.len());
                 let (mut a, mut b) = (0.0, 0.0);
-                let common = n1.min(n2);
-                for (((o1, o2), v1), v2) in out1[1..=common]
-                    .iter_mut()
-                    .zip(out2.iter_mut().skip(1))
-                    .zip(&x1[..common])
-                    .zip(&x2[..common])
-                {
-                    a += y(v1);
-                    b += y(v2);
-                    *o1 = a;
-                    *o2 = b;
+                for (v1, v2) in head.iter_mut().zip(x2.iter_mut()) {
+                    let (y1, y2) = (y(*v1), y(*v2));
+                    *v1 = a;
+                    *v2 = b;
+                    a += y1;
+                    b += y2;
                 }
-                for (o, v) in out1[common + 1..].iter_mut().zip(&x1[common..n1]) {
-                    a += y(v);
-                    *o = a;
+                for v in tail {
+                    let y1 = y(*v);
+                    *v = a;
+                    a += y1;
                 }
-                for (o, v) in out2.iter_mut().skip(common + 1).zip(&x2[common..n2]) {
-                    b += y(v);
-                    *o = b;
-                }
-                // the samples whose sums no local entry holds: the last of a full block
-                a = x1[n1..].iter().fold(a, |a, v| a + y(v));
-                b = x2[n2.min(x2.len())..].iter().fold(b, |b, v| b + y(v));
                 [a, b]
             })
             .collect();
-        let mut checkpoints = Vec::with_capacity(2 * totals.len() + 1);
+        let blocks = m.div_ceil(BLOCK);
+        let totals: Vec<f64> = totals.into_iter().flatten().take(blocks).collect();
+        let mut checkpoints = Vec::with_capacity(blocks + 1);
         let mut acc = CompensatedSum::default();
         checkpoints.push((0.0, 0.0));
-        for total in totals.iter().flatten() {
+        for total in &totals {
             acc.add(*total);
             checkpoints.push(acc.pair());
         }
+        // P(M) = C(M / BLOCK) + L(M): past a whole last block, L(M) starts a new (empty) block
+        let last = if m.is_multiple_of(BLOCK) {
+            0.0
+        } else {
+            totals[blocks - 1]
+        };
         BlockSums {
             local,
+            last,
             checkpoints,
             samples: m,
         }
     }
 
-    /// Σ_k (S_B − S_A)² for each cluster size of `ns`, over k = 0…M−2n.
+    /// C(b2) − 2 C(b1) + C(b0) as a double-double pair; zero when the three blocks are one, where
+    /// the checkpoints cancel exactly.
+    fn checkpoint_combination(&self, [b0, b1, b2]: [usize; 3]) -> (f64, f64) {
+        if b0 == b1 && b1 == b2 {
+            return (0.0, 0.0);
+        }
+        let mut k = CompensatedSum::default();
+        for (b, f) in [b2, b1, b0].into_iter().zip([1.0, -2.0, 1.0]) {
+            let (hi, lo) = self.checkpoints[b];
+            k.add(f * hi);
+            k.add(f * lo);
+        }
+        k.pair()
+    }
+
+    /// Σ_k (S_B − S_A)² for each cluster size of `ns`, over k = 0…M−2n: the terms k < M − 2n block
+    /// by block, added in block order, then the last term, whose third point is P(M).
     fn sums_of_squared_differences(&self, ns: &[usize]) -> Vec<f64> {
+        let chains = chains(ns);
         let blocks = self.samples.div_ceil(BLOCK);
         let partials: Vec<Vec<f64>> = (0..blocks)
             .into_par_iter()
-            .map(|b| self.block_sums(b, ns))
+            .map(|b| self.block_sums(b, ns, &chains))
             .collect();
-        (0..ns.len())
-            .map(|t| {
+        ns.iter()
+            .enumerate()
+            .map(|(t, &n)| {
                 let mut acc = CompensatedSum::default();
                 for p in &partials {
                     acc.add(p[t]);
                 }
+                acc.add(self.last_term(n));
                 acc.value()
             })
             .collect()
     }
 
-    /// The contributions of block `b` for every cluster size of `ns`. Where `ns` holds n and 2n
-    /// with 4n < BLOCK, the terms of both whose points all lie in block b are summed in one pass
-    /// over four windows instead of two passes over three.
-    fn block_sums(&self, b: usize, ns: &[usize]) -> Vec<f64> {
+    /// (P(M) − 2 P(M − n) + P(M − 2n))², the term k = M − 2n.
+    fn last_term(&self, n: usize) -> f64 {
+        let m = self.samples;
+        let (i0, i1) = (m - 2 * n, m - n);
+        let k = self.checkpoint_combination([i0 / BLOCK, i1 / BLOCK, m / BLOCK]);
+        let d = second_difference::<true>(self.local[i0], self.local[i1], self.last, k);
+        d * d
+    }
+
+    /// The number of terms k < M − 2n of cluster size `n` that start in the block at `s0`.
+    fn count(&self, n: usize, s0: usize) -> usize {
+        (self.samples - 2 * n).saturating_sub(s0).min(BLOCK)
+    }
+
+    /// The contributions of block `b` for every cluster size of `ns`: each chain's terms in one pass
+    /// over its windows where the pass's checkpoint constants hold, the rest term by term.
+    fn block_sums(&self, b: usize, ns: &[usize], chains: &[Chain]) -> Vec<f64> {
         let s0 = b * BLOCK;
-        let count = |n: usize| (self.samples + 1 - 2 * n).saturating_sub(s0).min(BLOCK);
         let mut out = vec![0.0; ns.len()];
         let mut from = vec![0usize; ns.len()];
-        let mut paired = vec![false; ns.len()];
-        for i in 0..ns.len() {
-            let n = ns[i];
-            if paired[i] || 4 * n >= BLOCK {
-                continue;
+        for chain in chains {
+            let n = ns[chain.members[0]];
+            let mut end = chain
+                .members
+                .iter()
+                .map(|&i| self.count(ns[i], s0))
+                .min()
+                .unwrap_or(0);
+            if !chain.aligned {
+                end = end.min(BLOCK - (n << chain.members.len()));
             }
-            let Some(i2) = (i + 1..ns.len()).find(|&k| ns[k] == 2 * n && !paired[k]) else {
-                continue;
-            };
-            let end = count(n).min(count(2 * n)).min(BLOCK - 4 * n);
             if end == 0 {
                 continue;
             }
-            let w = |off: usize| &self.local[s0 + off..s0 + off + end];
-            let (a, c) = sum_sq_pair(w(0), w(n), w(2 * n), w(4 * n));
-            out[i] = a;
-            out[i2] = c;
-            from[i] = end;
-            from[i2] = end;
-            paired[i] = true;
-            paired[i2] = true;
+            let window = |offset: usize| &self.local[s0 + offset..s0 + offset + end];
+            // windows at 0, n, 2n, …, 2^T·n
+            let windows: Vec<&[f64]> = (0..=chain.members.len()).map(|t| window(n << t)).collect();
+            let constants: Vec<(f64, f64)> = (0..chain.members.len())
+                .map(|t| {
+                    let nt = n << t;
+                    self.checkpoint_combination([b, (s0 + nt) / BLOCK, (s0 + 2 * nt) / BLOCK])
+                })
+                .collect();
+            let sums = sum_sq_chain(window(0), &windows, &constants, chain.aligned);
+            for (&i, s) in chain.members.iter().zip(sums) {
+                out[i] = s;
+                from[i] = end;
+            }
         }
         for ((o, &n), &lo) in out.iter_mut().zip(ns).zip(&from) {
             *o += self.block_sum(b, n, lo);
@@ -356,14 +414,14 @@ impl BlockSums {
         out
     }
 
-    /// The contribution of the second differences of cluster size `n` starting in block `b`:
-    /// Σ_j (P(s2 + j) − 2 P(s1 + j) + P(s0 + j))² with s0 = b·BLOCK, s1 = s0 + n, s2 = s0 + 2n. The
-    /// range of j is cut where s1 + j or s2 + j enters a new block, so that in each piece the three
-    /// checkpoints are constant and their combination C2 − 2C1 + C0 is one double-double constant.
-    /// from the term j = `lo` on.
+    /// The contribution of the second differences of cluster size `n` starting in block `b`, from
+    /// the term j = `lo` on: Σ_j (P(s2 + j) − 2 P(s1 + j) + P(s0 + j))² with s0 = b·BLOCK,
+    /// s1 = s0 + n, s2 = s0 + 2n. The range of j is cut where s1 + j or s2 + j enters a new block, so
+    /// that in each piece the three checkpoints are constant and their combination C2 − 2C1 + C0 is
+    /// one double-double constant.
     fn block_sum(&self, b: usize, n: usize, lo: usize) -> f64 {
         let s0 = b * BLOCK;
-        let count = (self.samples + 1 - 2 * n).saturating_sub(s0).min(BLOCK);
+        let count = self.count(n, s0);
         let starts = [s0, s0 + n, s0 + 2 * n];
         let mut total = 0.0;
         let mut j = lo;
@@ -372,19 +430,7 @@ impl BlockSums {
                 .iter()
                 .map(|&s| j + BLOCK - (s + j) % BLOCK)
                 .fold(count, usize::min);
-            let [b0, b1, b2] = starts.map(|s| (s + j) / BLOCK);
-            // within one block the checkpoints cancel exactly
-            let k = if b0 == b1 && b1 == b2 {
-                (0.0, 0.0)
-            } else {
-                let mut k = CompensatedSum::default();
-                for (b, f) in [b2, b1, b0].into_iter().zip([1.0, -2.0, 1.0]) {
-                    let (hi, lo) = self.checkpoints[b];
-                    k.add(f * hi);
-                    k.add(f * lo);
-                }
-                k.pair()
-            };
+            let k = self.checkpoint_combination(starts.map(|s| (s + j) / BLOCK));
             let [w0, w1, w2] = starts.map(|s| &self.local[s + j..s + end]);
             total += sum_sq(w0, w1, w2, k);
             j = end;
@@ -393,35 +439,71 @@ impl BlockSums {
     }
 }
 
+/// The longest chain of cluster sizes one pass sums together.
+const CHAIN: usize = 3;
+
+/// Cluster sizes n, 2n, …, 2^(T−1)·n of one τ set whose terms one pass sums together: their points
+/// lie at the windows 0, n, 2n, …, 2^T·n, so T terms take T + 2 loads instead of 3T. Either every
+/// window lies in the block (`aligned` false: the pass stops where the last window leaves it, and
+/// the checkpoints cancel) or n is a whole number of blocks (`aligned`: every window lies in one
+/// block over the whole pass, so each term's checkpoint constant holds for all of it).
+struct Chain {
+    /// Indices into the τ set, in increasing n.
+    members: Vec<usize>,
+    aligned: bool,
+}
+
+/// The chains of `ns` (increasing, without repeats), longest first from the smallest n; a size in no
+/// chain is summed alone. An unaligned chain is formed only where its last window leaves at least
+/// half the block to the pass.
+fn chains(ns: &[usize]) -> Vec<Chain> {
+    let mut used = vec![false; ns.len()];
+    let mut chains = Vec::new();
+    for i in 0..ns.len() {
+        if used[i] {
+            continue;
+        }
+        let n = ns[i];
+        let aligned = n.is_multiple_of(BLOCK);
+        let mut members = vec![i];
+        while members.len() < CHAIN {
+            let next = n << members.len();
+            if !aligned && 4 * next > BLOCK {
+                break;
+            }
+            match ns[i + 1..].binary_search(&next) {
+                Ok(j) if !used[i + 1 + j] => members.push(i + 1 + j),
+                _ => break,
+            }
+        }
+        if members.len() > 1 {
+            for &m in &members {
+                used[m] = true;
+            }
+            chains.push(Chain { members, aligned });
+        }
+    }
+    chains
+}
+
 /// Σ_j ((k_hi + ((w2_j − w1_j) − (w1_j − w0_j))) + k_lo)², with element j added into accumulator
 /// j mod 8 and the eight accumulators summed in order at the end (enough independent chains to hide
 /// the add latency; deterministic). The checkpoint constant k is a double-double pair: k_hi and the
 /// local second difference nearly cancel (their sum is then exact), and k_lo keeps the rounding of
 /// k, which would otherwise be the same for every term of a block, out of the sum. A zero `k` is not
-/// added (x + 0 = x but for the sign of zero, which the square drops). On x86-64 CPUs with AVX the same operations run in the same
-/// order on four-wide registers (no fused multiply-add), so the result is bit-identical on every CPU.
+/// added (x + 0 = x but for the sign of zero, which the square drops). On x86-64 CPUs with AVX and FMA the
+/// same operations run in the same order on four-wide registers; the square is accumulated by a
+/// fused multiply-add on both (`f64::mul_add`, one rounding per term), so the result is
+/// bit-identical on every CPU.
 fn sum_sq(w0: &[f64], w1: &[f64], w2: &[f64], k: (f64, f64)) -> f64 {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU has AVX (checked just above), the only requirement of `avx::sum_sq`.
-        return unsafe {
-            if k.0 == 0.0 {
-                avx::sum_sq::<false>(w0, w1, w2, k)
-            } else {
-                avx::sum_sq::<true>(w0, w1, w2, k)
-            }
-        };
-    }
-    if k.0 == 0.0 {
-        sum_sq_portable::<false>(w0, w1, w2, k)
-    } else {
-        sum_sq_portable::<true>(w0, w1, w2, k)
-    }
+    sum_sq_chain(w0, &[w1, w2], &[k], k.0 != 0.0)[0]
 }
 
 const LANES: usize = 8;
 
-/// The second difference (w2 − w1) − (w1 − w0), plus the pair `k` when `ADD_K`.
+/// The second difference (w2 − w1) − (w1 − w0), plus the pair `k` when `ADD_K`: differences of
+/// neighbouring local sums first, so that each rounding is relative to a window sum of n samples,
+/// not to the local sums themselves.
 #[inline(always)]
 fn second_difference<const ADD_K: bool>(w0: f64, w1: f64, w2: f64, k: (f64, f64)) -> f64 {
     let d = (w2 - w1) - (w1 - w0);
@@ -436,7 +518,7 @@ fn finish<const ADD_K: bool>(
 ) -> f64 {
     for ((a, b), c) in w0.iter().zip(w1).zip(w2) {
         let d = second_difference::<ADD_K>(*a, *b, *c, k);
-        acc[0] += d * d;
+        acc[0] = d.mul_add(d, acc[0]);
     }
     let mut total = CompensatedSum::default();
     for a in acc {
@@ -445,50 +527,36 @@ fn finish<const ADD_K: bool>(
     total.value()
 }
 
-/// Splits three windows at the largest common multiple of eight: (whole chunks, remainders).
-#[allow(clippy::type_complexity)]
-fn chunks<'a>(
-    w0: &'a [f64],
-    w1: &'a [f64],
-    w2: &'a [f64],
-) -> (
-    (&'a [[f64; LANES]], &'a [[f64; LANES]], &'a [[f64; LANES]]),
-    (&'a [f64], &'a [f64], &'a [f64]),
-) {
-    let len = w0.len().min(w1.len()).min(w2.len());
-    let whole = len - len % LANES;
-    (
-        (
-            w0[..whole].as_chunks().0,
-            w1[..whole].as_chunks().0,
-            w2[..whole].as_chunks().0,
-        ),
-        (&w0[whole..len], &w1[whole..len], &w2[whole..len]),
-    )
-}
-
-fn sum_sq_portable<const ADD_K: bool>(w0: &[f64], w1: &[f64], w2: &[f64], k: (f64, f64)) -> f64 {
-    let ((c0, c1, c2), rest) = chunks(w0, w1, w2);
-    let mut acc = [0.0f64; LANES];
-    for ((a, b), c) in c0.iter().zip(c1).zip(c2) {
-        for l in 0..LANES {
-            let d = second_difference::<ADD_K>(a[l], b[l], c[l], k);
-            acc[l] += d * d;
-        }
+/// The sums of [`sum_sq`] for the T = `k.len()` cluster sizes n·2^t of a [`Chain`], from the window
+/// `w0` at 0 and the windows `w` at n, 2n, …, 2^T·n: term t is (w0, w[t], w[t + 1]) with constant
+/// k[t] (added when `add_k`), each term with its own eight accumulators. AVX where the CPU has it,
+/// with the same bits.
+fn sum_sq_chain(w0: &[f64], w: &[&[f64]], k: &[(f64, f64)], add_k: bool) -> Vec<f64> {
+    match (k.len(), add_k) {
+        (1, false) => chain::<1, 2, false>(w0, w, k),
+        (1, true) => chain::<1, 2, true>(w0, w, k),
+        (2, false) => chain::<2, 3, false>(w0, w, k),
+        (2, true) => chain::<2, 3, true>(w0, w, k),
+        (3, false) => chain::<3, 4, false>(w0, w, k),
+        (3, true) => chain::<3, 4, true>(w0, w, k),
+        (t, _) => unreachable!("chains have at most {CHAIN} terms, not {t}"),
     }
-    finish::<ADD_K>(acc, rest, k)
 }
 
-/// The sums of [`sum_sq`] (k = 0) for cluster sizes n and 2n at once, from the windows at 0, n, 2n
-/// and 4n: Σ ((w2 − w1) − (w1 − w0))² and Σ ((w4 − w2) − (w2 − w0))², each with its own eight
-/// accumulators as in [`sum_sq`]; AVX where the CPU has it, with the same bits.
-fn sum_sq_pair(w0: &[f64], w1: &[f64], w2: &[f64], w4: &[f64]) -> (f64, f64) {
+/// [`sum_sq_chain`] for T terms over W = T + 1 windows.
+fn chain<const T: usize, const W: usize, const ADD_K: bool>(
+    w0: &[f64],
+    w: &[&[f64]],
+    k: &[(f64, f64)],
+) -> Vec<f64> {
+    let w: [&[f64]; W] = std::array::from_fn(|i| &w[i][..w0.len()]);
+    let k: [(f64, f64); T] = std::array::from_fn(|t| k[t]);
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU has AVX (checked just above), the only requirement of `avx::sum_sq_pair`.
-        return unsafe { avx::sum_sq_pair(w0, w1, w2, w4) };
+    if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has AVX and FMA (checked just above), the requirements of `avx::chain`.
+        return unsafe { avx::chain::<T, W, ADD_K>(w0, w, k) }.to_vec();
     }
-    sum_sq_pair_portable(w0, w1, w2, w4)
+    chain_portable::<T, W, ADD_K>(w0, w, k).to_vec()
 }
 
 /// The first `whole` values of `w` as chunks of eight.
@@ -496,72 +564,85 @@ fn lane_chunks(w: &[f64], whole: usize) -> &[[f64; LANES]] {
     w[..whole].as_chunks().0
 }
 
-/// The values of `w` from `whole` on.
-fn lane_rest(w: &[f64], whole: usize) -> &[f64] {
-    &w[whole..]
+/// Each term's accumulators finished with its windows' values from `whole` on.
+fn finish_chain<const T: usize, const W: usize, const ADD_K: bool>(
+    acc: [[f64; LANES]; T],
+    w0: &[f64],
+    w: [&[f64]; W],
+    k: [(f64, f64); T],
+    whole: usize,
+) -> [f64; T] {
+    std::array::from_fn(|t| {
+        let rest = (&w0[whole..], &w[t][whole..], &w[t + 1][whole..]);
+        finish::<ADD_K>(acc[t], rest, k[t])
+    })
 }
 
-fn sum_sq_pair_portable(w0: &[f64], w1: &[f64], w2: &[f64], w4: &[f64]) -> (f64, f64) {
-    let len = w0.len();
-    let whole = len - len % LANES;
-    let mut acc1 = [0.0f64; LANES];
-    let mut acc2 = [0.0f64; LANES];
-    let chunks = |w| lane_chunks(w, whole);
-    for (((a, b), c), e) in chunks(w0)
-        .iter()
-        .zip(chunks(w1))
-        .zip(chunks(w2))
-        .zip(chunks(w4))
-    {
-        for l in 0..LANES {
-            let d1 = second_difference::<false>(a[l], b[l], c[l], (0.0, 0.0));
-            let d2 = second_difference::<false>(a[l], c[l], e[l], (0.0, 0.0));
-            acc1[l] += d1 * d1;
-            acc2[l] += d2 * d2;
+fn chain_portable<const T: usize, const W: usize, const ADD_K: bool>(
+    w0: &[f64],
+    w: [&[f64]; W],
+    k: [(f64, f64); T],
+) -> [f64; T] {
+    let whole = w0.len() - w0.len() % LANES;
+    let c0 = lane_chunks(w0, whole);
+    let cw: [&[[f64; LANES]]; W] = w.map(|x| lane_chunks(x, whole));
+    let mut acc = [[0.0f64; LANES]; T];
+    for (q, a) in c0.iter().enumerate() {
+        for t in 0..T {
+            let (b, c) = (&cw[t][q], &cw[t + 1][q]);
+            for l in 0..LANES {
+                let d = second_difference::<ADD_K>(a[l], b[l], c[l], k[t]);
+                acc[t][l] = d.mul_add(d, acc[t][l]);
+            }
         }
     }
-    let rest = |w| &lane_rest(w, whole)[..len - whole];
-    (
-        finish::<false>(acc1, (rest(w0), rest(w1), rest(w2)), (0.0, 0.0)),
-        finish::<false>(acc2, (rest(w0), rest(w2), rest(w4)), (0.0, 0.0)),
-    )
+    finish_chain::<T, W, ADD_K>(acc, w0, w, k, whole)
 }
 
-/// [`sum_sq`] on AVX registers: accumulators 0–3 in one register, 4–7 in another.
+/// [`chain_portable`] on AVX registers: each term's accumulators 0–3 in one register, 4–7 in
+/// another.
 #[cfg(target_arch = "x86_64")]
 mod avx {
-    use super::{LANES, chunks, finish, lane_chunks, lane_rest};
+    use super::{LANES, finish_chain, lane_chunks};
     use std::arch::x86_64::{
-        __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd,
-        _mm256_storeu_pd, _mm256_sub_pd,
+        __m256d, _mm256_add_pd, _mm256_fmadd_pd, _mm256_loadu_pd, _mm256_set1_pd,
+        _mm256_setzero_pd, _mm256_storeu_pd, _mm256_sub_pd,
     };
 
-    #[target_feature(enable = "avx")]
-    pub(super) fn sum_sq<const ADD_K: bool>(
+    #[target_feature(enable = "avx,fma")]
+    pub(super) fn chain<const T: usize, const W: usize, const ADD_K: bool>(
         w0: &[f64],
-        w1: &[f64],
-        w2: &[f64],
-        k: (f64, f64),
-    ) -> f64 {
-        let ((c0, c1, c2), rest) = chunks(w0, w1, w2);
-        let (k_hi, k_lo) = (_mm256_set1_pd(k.0), _mm256_set1_pd(k.1));
-        let mut acc = [_mm256_setzero_pd(); 2];
-        for ((a, b), c) in c0.iter().zip(c1).zip(c2) {
+        w: [&[f64]; W],
+        k: [(f64, f64); T],
+    ) -> [f64; T] {
+        let whole = w0.len() - w0.len() % LANES;
+        let c0 = lane_chunks(w0, whole);
+        let cw: [&[[f64; LANES]]; W] = w.map(|x| lane_chunks(x, whole));
+        let k_hi: [__m256d; T] = k.map(|k| _mm256_set1_pd(k.0));
+        let k_lo: [__m256d; T] = k.map(|k| _mm256_set1_pd(k.1));
+        // acc[h][t]: lanes 4·h to 4·h + 3 of term t
+        let mut acc = [[_mm256_setzero_pd(); T]; 2];
+        for (q, a) in c0.iter().enumerate() {
             for (h, acc) in acc.iter_mut().enumerate() {
                 // SAFETY: each chunk holds eight f64, so the four at 4·h are in bounds; an
                 // unaligned load has no other requirement.
-                let [a, b, c]: [__m256d; 3] =
-                    [a, b, c].map(|w| unsafe { _mm256_loadu_pd(w.as_ptr().add(4 * h)) });
-                let d = _mm256_sub_pd(_mm256_sub_pd(c, b), _mm256_sub_pd(b, a));
-                let d = if ADD_K {
-                    _mm256_add_pd(_mm256_add_pd(k_hi, d), k_lo)
-                } else {
-                    d
-                };
-                *acc = _mm256_add_pd(*acc, _mm256_mul_pd(d, d));
+                let a = unsafe { _mm256_loadu_pd(a.as_ptr().add(4 * h)) };
+                let v: [__m256d; W] =
+                    cw.map(|c| unsafe { _mm256_loadu_pd(c[q].as_ptr().add(4 * h)) });
+                for t in 0..T {
+                    let (b, c) = (v[t], v[t + 1]);
+                    let d = _mm256_sub_pd(_mm256_sub_pd(c, b), _mm256_sub_pd(b, a));
+                    let d = if ADD_K {
+                        _mm256_add_pd(_mm256_add_pd(k_hi[t], d), k_lo[t])
+                    } else {
+                        d
+                    };
+                    acc[t] = _mm256_fmadd_pd(d, d, acc[t]);
+                }
             }
         }
-        finish::<ADD_K>(spill(&acc), rest, k)
+        let spilled: [[f64; LANES]; T] = std::array::from_fn(|t| spill(&[acc[0][t], acc[1][t]]));
+        finish_chain::<T, W, ADD_K>(spilled, w0, w, k, whole)
     }
 
     /// The eight accumulators of two registers, in lane order.
@@ -574,50 +655,18 @@ mod avx {
         }
         out
     }
-
-    #[target_feature(enable = "avx")]
-    pub(super) fn sum_sq_pair(w0: &[f64], w1: &[f64], w2: &[f64], w4: &[f64]) -> (f64, f64) {
-        let len = w0.len();
-        let whole = len - len % LANES;
-        let chunks = |w| lane_chunks(w, whole);
-        let mut acc1 = [_mm256_setzero_pd(); 2];
-        let mut acc2 = [_mm256_setzero_pd(); 2];
-        for (((a, b), c), e) in chunks(w0)
-            .iter()
-            .zip(chunks(w1))
-            .zip(chunks(w2))
-            .zip(chunks(w4))
-        {
-            for h in 0..2 {
-                // SAFETY: each chunk holds eight f64, so the four at 4·h are in bounds; an
-                // unaligned load has no other requirement.
-                let [a, b, c, e]: [__m256d; 4] =
-                    [a, b, c, e].map(|w| unsafe { _mm256_loadu_pd(w.as_ptr().add(4 * h)) });
-                let d1 = _mm256_sub_pd(_mm256_sub_pd(c, b), _mm256_sub_pd(b, a));
-                let d2 = _mm256_sub_pd(_mm256_sub_pd(e, c), _mm256_sub_pd(c, a));
-                acc1[h] = _mm256_add_pd(acc1[h], _mm256_mul_pd(d1, d1));
-                acc2[h] = _mm256_add_pd(acc2[h], _mm256_mul_pd(d2, d2));
-            }
-        }
-        let rest = |w| &lane_rest(w, whole)[..len - whole];
-        (
-            finish::<false>(spill(&acc1), (rest(w0), rest(w1), rest(w2)), (0.0, 0.0)),
-            finish::<false>(spill(&acc2), (rest(w0), rest(w2), rest(w4)), (0.0, 0.0)),
-        )
-    }
 }
 
-/// A zeroed buffer of `len` f64 that the kernel may back with 2 MiB pages: the pages are not touched
-/// before the advice, so the first writes fault once per 2 MiB instead of once per 4 KiB (for 10^7
-/// samples, 40 faults instead of 20 000, which cost more than a fifth of the run otherwise).
+/// An empty vector with room for `len` f64 that the kernel may back with 2 MiB pages: its pages are
+/// not touched before the advice, so the first writes fault once per 2 MiB instead of once per 4 KiB
+/// (for 10^7 samples, 40 faults instead of 20 000, which cost more than a fifth of the run otherwise).
 fn huge_page_buffer(len: usize) -> Vec<f64> {
-    // a zeroed f64 vector comes from a zeroed allocation: no page is written here
-    let buffer = vec![0.0; len];
+    let buffer: Vec<f64> = Vec::with_capacity(len);
     #[cfg(target_os = "linux")]
     {
         const PAGE: usize = 4096;
         let start = buffer.as_ptr() as usize;
-        let end = start + std::mem::size_of_val(buffer.as_slice());
+        let end = start + len * std::mem::size_of::<f64>();
         let first = start.next_multiple_of(PAGE);
         if end > first + (2 << 20) {
             let pages = (end - first) / PAGE * PAGE;
@@ -645,12 +694,15 @@ mod tests {
         assert_eq!(max_cluster_size(21), 9); // n < 10
     }
 
-    /// The AVX loop performs the portable loop's operations in its order: equal bits, on windows
-    /// whose length is not a multiple of the eight lanes, with and without the constant.
+    /// The AVX loop performs the portable loop's operations in its order: equal bits for chains of
+    /// one to three terms, on windows whose length is not a multiple of the eight lanes, with and
+    /// without the constants; and a chain's sums are the sums of its terms taken one by one.
     #[cfg(target_arch = "x86_64")]
     #[test]
-    fn avx_and_portable_sums_are_bit_identical() {
-        if !std::arch::is_x86_feature_detected!("avx") {
+    fn avx_and_portable_chains_are_bit_identical() {
+        if !(std::arch::is_x86_feature_detected!("avx")
+            && std::arch::is_x86_feature_detected!("fma"))
+        {
             return;
         }
         let mut x = 0x9e37_79b9_7f4a_7c15u64;
@@ -660,37 +712,115 @@ mod tests {
             x ^= x << 17;
             (x >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        let w: Vec<f64> = (0..3 * 1003).map(|_| 100.0 * next()).collect();
-        let (w0, rest) = w.split_at(1003);
-        let (w1, w2) = rest.split_at(1003);
-        for len in [0, 1, 7, 8, 9, 1003] {
-            for k in [(0.0, 0.0), (3.25e-3, 1.5e-20)] {
-                let (a, b, c) = (&w0[..len], &w1[..len], &w2[..len]);
-                // SAFETY: AVX is present (checked above).
-                let fast = unsafe {
-                    if k.0 == 0.0 {
-                        avx::sum_sq::<false>(a, b, c, k)
+        const LEN: usize = 1003;
+        let w: Vec<f64> = (0..5 * LEN).map(|_| 100.0 * next()).collect();
+        let windows: Vec<&[f64]> = w.chunks(LEN).collect();
+        let ks = [(3.25e-3, 1.5e-20), (-7.5e-1, 2.5e-18), (1.0e2, -3.0e-15)];
+        fn both<const T: usize, const W: usize, const ADD_K: bool>(
+            w0: &[f64],
+            w: &[&[f64]],
+            k: &[(f64, f64)],
+        ) -> ([f64; T], [f64; T]) {
+            let w: [&[f64]; W] = std::array::from_fn(|i| w[i]);
+            let k: [(f64, f64); T] = std::array::from_fn(|t| k[t]);
+            // SAFETY: AVX is present (checked by the caller).
+            let fast = unsafe { avx::chain::<T, W, ADD_K>(w0, w, k) };
+            (fast, chain_portable::<T, W, ADD_K>(w0, w, k))
+        }
+        for len in [0, 1, 7, 8, 9, LEN] {
+            let cut: Vec<&[f64]> = windows.iter().map(|w| &w[..len]).collect();
+            let (w0, rest) = (cut[0], &cut[1..]);
+            let pairs = [
+                both::<1, 2, false>(w0, rest, &ks).into_vec(),
+                both::<1, 2, true>(w0, rest, &ks).into_vec(),
+                both::<2, 3, false>(w0, rest, &ks).into_vec(),
+                both::<2, 3, true>(w0, rest, &ks).into_vec(),
+                both::<3, 4, false>(w0, rest, &ks).into_vec(),
+                both::<3, 4, true>(w0, rest, &ks).into_vec(),
+            ];
+            for (case, (fast, portable)) in pairs.iter().enumerate() {
+                let add_k = case % 2 == 1;
+                for t in 0..fast.len() {
+                    assert_eq!(
+                        fast[t].to_bits(),
+                        portable[t].to_bits(),
+                        "len {len}, case {case}"
+                    );
+                    let k = if add_k { ks[t] } else { (0.0, 0.0) };
+                    let alone = if add_k {
+                        chain_portable::<1, 2, true>(w0, [rest[t], rest[t + 1]], [k])[0]
                     } else {
-                        avx::sum_sq::<true>(a, b, c, k)
-                    }
-                };
-                let portable = if k.0 == 0.0 {
-                    sum_sq_portable::<false>(a, b, c, k)
-                } else {
-                    sum_sq_portable::<true>(a, b, c, k)
-                };
-                assert_eq!(fast.to_bits(), portable.to_bits(), "len {len}, k {k:?}");
+                        chain_portable::<1, 2, false>(w0, [rest[t], rest[t + 1]], [k])[0]
+                    };
+                    assert_eq!(
+                        portable[t].to_bits(),
+                        alone.to_bits(),
+                        "len {len}, case {case}"
+                    );
+                }
             }
-            let (a, b, c) = (&w0[..len], &w1[..len], &w2[..len]);
-            let e: Vec<f64> = c.iter().map(|v| 0.5 * v).collect();
-            // SAFETY: AVX is present (checked above).
-            let fast = unsafe { avx::sum_sq_pair(a, b, c, &e) };
-            let portable = sum_sq_pair_portable(a, b, c, &e);
-            assert_eq!(fast.0.to_bits(), portable.0.to_bits(), "pair, len {len}");
-            assert_eq!(fast.1.to_bits(), portable.1.to_bits(), "pair, len {len}");
-            // the pair's sums are the two single sums
-            assert_eq!(portable.0, sum_sq_portable::<false>(a, b, c, (0.0, 0.0)));
-            assert_eq!(portable.1, sum_sq_portable::<false>(a, c, &e, (0.0, 0.0)));
+        }
+    }
+
+    /// A helper of the test above: both results as vectors.
+    trait IntoVec {
+        fn into_vec(self) -> (Vec<f64>, Vec<f64>);
+    }
+
+    impl<const T: usize> IntoVec for ([f64; T], [f64; T]) {
+        fn into_vec(self) -> (Vec<f64>, Vec<f64>) {
+            (self.0.to_vec(), self.1.to_vec())
+        }
+    }
+
+    /// Octave sets chain in threes inside a block and in threes of whole blocks; sizes between
+    /// stay alone.
+    #[test]
+    fn octave_sizes_chain_in_threes() {
+        let ns = cluster_sizes(10_000_000, 1.0, &TauSet::Octave).unwrap();
+        let groups: Vec<(Vec<usize>, bool)> = chains(&ns)
+            .into_iter()
+            .map(|c| (c.members.iter().map(|&i| ns[i]).collect(), c.aligned))
+            .collect();
+        let b = BLOCK;
+        assert_eq!(
+            groups,
+            vec![
+                (vec![1, 2, 4], false),
+                (vec![8, 16, 32], false),
+                (vec![64, 128, 256], false),
+                (vec![512, 1024, 2048], false),
+                (vec![b, 2 * b, 4 * b], true),
+                (vec![8 * b, 16 * b, 32 * b], true),
+                (vec![64 * b, 128 * b, 256 * b], true),
+            ]
+        );
+    }
+
+    /// The owned form gives the bits of the borrowing form, for a record that ends inside a block
+    /// and one that ends on a block boundary.
+    #[test]
+    fn owned_and_borrowed_agree() {
+        for m in [3 * BLOCK + 77, 4 * BLOCK] {
+            let rate: Vec<f64> = (0..m)
+                .map(|i| ((i * 7919) % 1013) as f64 * 1e-3 + 5.0)
+                .collect();
+            let ns = [
+                1,
+                2,
+                4,
+                7,
+                100,
+                4096,
+                8192,
+                BLOCK,
+                BLOCK + 3,
+                max_cluster_size(m),
+            ];
+            let taus = TauSet::Seconds(ns.iter().map(|&n| n as f64).collect());
+            let a = overlapping_allan_variance(&rate, 1.0, &taus).unwrap();
+            let b = overlapping_allan_variance_owned(rate, 1.0, &taus).unwrap();
+            assert_eq!(a, b);
         }
     }
 

@@ -13,7 +13,9 @@ use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
 
 use super::{EXIT_FINDINGS, EXIT_USAGE};
-use crate::analysis::allan::{TauSet, overlapping_allan_variance};
+use crate::analysis::allan::{
+    TauSet, overlapping_allan_variance, overlapping_allan_variance_owned,
+};
 use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
 use crate::analysis::bias::{Orientation, drift_bias};
 use crate::analysis::confidence::{NoiseType, variance_interval};
@@ -471,10 +473,11 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         )));
     }
     let (samples, rate_hz) = load_samples(input)?;
-    // σ² is homogeneous of degree 2: compute in the file's unit (no copy of an f32 record), then scale
-    let avar = match &samples {
-        Samples::F64(v) => overlapping_allan_variance(v, 1.0 / rate_hz, &taus),
-        Samples::F32(v) => overlapping_allan_variance(v, 1.0 / rate_hz, &taus),
+    // σ² is homogeneous of degree 2: compute in the file's unit, then scale; an f64 record becomes
+    // the work buffer itself, an f32 record (half the memory) is widened into one
+    let avar = match samples {
+        Samples::F64(v) => overlapping_allan_variance_owned(v, 1.0 / rate_hz, &taus),
+        Samples::F32(v) => overlapping_allan_variance(&v, 1.0 / rate_hz, &taus),
     }
     .map_err(data)?;
     let k2 = unit.si_factor() * unit.si_factor();

@@ -14,7 +14,7 @@
 //! would then exceed [`HARD_CAP`] samples.
 
 use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
-use crate::analysis::allan::{TauSet, overlapping_allan_variance};
+use crate::analysis::allan::{TauSet, overlapping_allan_variance_owned};
 use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
 use crate::check::consistency::read::quantity;
 use crate::device::{Device, SceneParameters};
@@ -214,7 +214,7 @@ struct DriftTrial {
 impl Trial for DriftTrial {
     fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
         let rates = self.simulation.rates(seed, id)?;
-        let avar = overlapping_allan_variance(&rates, self.interval, &TauSet::Octave)?;
+        let avar = overlapping_allan_variance_owned(rates, self.interval, &TauSet::Octave)?;
         let fit = fit_drift_coefficients(&avar)?;
         Ok((self.read)(&fit.fit))
     }
