@@ -21,7 +21,7 @@ use cvgspec::analysis::allan::{
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-#[path = "../tests/analysis_support/mod.rs"]
+#[path = "../tests/integration/analysis_support/mod.rs"]
 mod analysis_support;
 use analysis_support::Dd;
 

@@ -19,7 +19,7 @@
 //! excess falls as ~ln(m)/m², and the truncation adds a rise as m approaches L (in deviation, for
 //! L = 2^16: +0.8 % at m = 8, +0.2 % at L/64, +1.6 % at L/8, +3.5 % at L/4, +8.8 % at L/2). The
 //! default L is the record length rounded up to a power of two, so m ≤ (M − 1)/2 < L/2 always.
-//! `tests/sim_noise.rs` checks that the Allan deviation is
+//! `tests/integration/sim_noise.rs` checks that the Allan deviation is
 //! within 1 % of 0.664·B for 8 ≤ m ≤ L/64 (0.8 % at m = 8, ≤ 0.3 % from m = 16 to L/64) (see [`plateau_range`]).
 
 use std::sync::Arc;

@@ -29,7 +29,7 @@
 //! segment of R (linear in r), with R − 1 written through `expm1` so that slow poles (H/Tc ≪ 1) lose
 //! no digits ([`pole_allan_variance`]). With H = 1 this is the ordinary Markov process.
 //!
-//! Errors (the documented departures, checked in `tests/sim_markov_flicker.rs`):
+//! Errors (the documented departures, checked in `tests/integration/sim_markov_flicker.rs`):
 //! - plateau ripple: the exact Allan deviation of the sum is within [`PLATEAU_TOLERANCE`] of
 //!   0.664·B for [`PLATEAU_START`] ≤ m ≤ m_hi (the largest departure of a design is
 //!   [`MarkovFlicker::ripple`]);

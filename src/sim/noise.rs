@@ -7,7 +7,7 @@
 //!   see [`super::markov_flicker`]) or by Kasdin's fractional differencing ([`super::flicker`]);
 //! - K, rate random walk: `r(n) = r(n−1) + K·√Δt·w(n)`; for point samples the overlapping Allan
 //!   variance is exactly `K²τ/3·(1 + 1/(2m²))` (the small-m correction, derived in
-//!   `tests/sim_noise.rs`);
+//!   `tests/integration/sim_noise.rs`);
 //! - R, rate ramp: `R·t` (σ²(τ) = R²τ²/2);
 //! - Q, quantization as white angle noise: an angle error e(n) of variance Q², entering the rate as
 //!   `(e(n) − e(n−1))/Δt` (σ²(τ) = 3Q²/τ²); generated together with N as one moving average

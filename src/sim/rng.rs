@@ -8,7 +8,7 @@
 //! from rand_distr's ziggurat `StandardNormal`, whose tables are constants and whose only calls to
 //! the platform's `ln`/`exp` are in its rare tail and wedge steps; a libm that rounds those
 //! differently in the last bit would change those few deviates, and the bit-exact pins in
-//! `tests/sim_noise.rs` would catch it.
+//! `tests/integration/sim_noise.rs` would catch it.
 
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;

@@ -6,7 +6,7 @@
 //! The facts live in the YAML files of `src/standard/data/`, embedded at build time and parsed once by
 //! [`catalog`]. A clause number, a title or an Annex C row is written there exactly once; everything else
 //! (YAML paths, the procedures of Annex C rows, the blanks of shared Part II outlines) is derived by
-//! `load` and checked by the tests of this module and of `tests/catalog.rs`.
+//! `load` and checked by the tests of this module and of `tests/integration/catalog.rs`.
 //!
 //! # Where each clause lives in the writer's YAML document
 //! - Sections: `document` (blanks of clauses 3 and 9), `gyro` (5.1 and the project's mode and output

@@ -1,16 +1,35 @@
 //! All integration tests in one binary (one link instead of many).
 
+mod analysis_allan;
+mod analysis_allan_large;
+mod analysis_cli;
+mod analysis_fit;
+mod analysis_scale_factor;
+mod analysis_support;
 mod bad_corpus;
 mod bad_inputs;
+mod catalog;
 mod common;
 mod consistency;
 mod device;
+mod model_equation;
+mod model_text;
 mod new_template;
+mod quantity;
 mod readme;
 mod render;
+mod resonator_cli;
+mod resonator_envelope;
+mod resonator_hard_cases;
+mod resonator_products;
 mod resonator_rules;
+mod resonator_support;
 mod sarif_junit;
 mod schema;
+mod sim_cli;
+mod sim_markov_flicker;
+mod sim_noise;
+mod sim_scene;
 mod simulate_bench;
 mod simulate_bench_bias;
 mod simulate_bench_sensitivity;

@@ -1,7 +1,7 @@
 //! 12.9.4.1 / 12.9.4.2 scale factor, linearity and asymmetry; 12.12.4.1 misalignment; 12.11.4.1.1 bias;
 //! the sensitivities — against exact references.
 
-mod analysis_support;
+use crate::analysis_support;
 
 use analysis_support::Dd;
 use cvgspec::analysis::bias::{EARTH_RATE, Orientation, drift_bias, earth_rate_along};

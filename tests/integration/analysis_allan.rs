@@ -1,7 +1,7 @@
 //! Accuracy and stability of the overlapping Allan variance (12.11.4.1.2 b)) against an independent
 //! evaluation of the definition in double-double arithmetic and against published reference values.
 
-mod analysis_support;
+use crate::analysis_support;
 
 use analysis_support::Dd;
 use cvgspec::analysis::allan::{

@@ -1,7 +1,7 @@
 //! A 1e8-sample record (12.11.4.1.2 b)), held as f32 (400 MB; f64 would need 800 MB) and analysed in
 //! place: the estimator makes no copy. Run with `cargo test --release`.
 
-mod analysis_support;
+use crate::analysis_support;
 
 use analysis_support::Dd;
 use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance};

@@ -1,6 +1,6 @@
 //! The resonator products the checks use, against closed forms and the simulators.
 
-mod resonator_support;
+use crate::resonator_support;
 
 use std::f64::consts::{FRAC_PI_4, PI};
 

@@ -3,7 +3,7 @@
 //! error terms: averaging's ε and ε² terms, the closed forms' neglected couplings, the integrator's
 //! order and roundoff), across Q, Δω/ω, large rates, rate steps, power interrupts and zero damping.
 
-mod resonator_support;
+use crate::resonator_support;
 
 use cvgspec::resonator::fidelity::Fidelity;
 use cvgspec::resonator::full::{FullModel, rk4_free};
