@@ -23,7 +23,7 @@ use rand_chacha::ChaCha8Rng;
 
 #[path = "../tests/integration/analysis_support/mod.rs"]
 mod analysis_support;
-use analysis_support::Dd;
+use analysis_support::streamed_avar;
 
 /// White noise plus a random walk and a bias, so every τ has structure.
 fn record(m: usize) -> impl Iterator<Item = f64> {
@@ -34,28 +34,6 @@ fn record(m: usize) -> impl Iterator<Item = f64> {
         walk += 1e-3 * (rng.random::<f64>() - 0.5);
         10.0 + a + walk
     })
-}
-
-/// σ²(τ) of the definition in double-double, streaming the window sums S_A, S_B.
-fn reference<T: Sample>(rate: &[T], n: usize) -> f64 {
-    let x = |i: usize| Dd::from(rate[i].to_f64());
-    let (mut a, mut b) = (Dd::ZERO, Dd::ZERO);
-    for i in 0..n {
-        a = a.add(x(i));
-        b = b.add(x(i + n));
-    }
-    let terms = rate.len() + 1 - 2 * n;
-    let mut sum = Dd::ZERO;
-    for k in 0..terms {
-        let d = b.sub(a);
-        sum = sum.add(d.mul(d));
-        if k + 1 < terms {
-            a = a.add(x(k + n)).sub(x(k));
-            b = b.add(x(k + 2 * n)).sub(x(k + n));
-        }
-    }
-    sum.div(Dd::from(2.0 * (n as f64) * (n as f64) * terms as f64))
-        .f64()
 }
 
 fn run<T: Sample>(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[T], label: &str) {
@@ -71,7 +49,7 @@ fn run<T: Sample>(group: &mut BenchmarkGroup<'_, WallTime>, rate: &[T], label: &
     let max_err = checked
         .iter()
         .map(|p| {
-            let r = reference(rate, p.n);
+            let r = streamed_avar(rate, p.n);
             ((p.avar - r) / r).abs()
         })
         .fold(0.0f64, f64::max);

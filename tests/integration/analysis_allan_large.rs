@@ -3,33 +3,11 @@
 
 use crate::analysis_support;
 
-use analysis_support::Dd;
+use analysis_support::streamed_avar;
 use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance};
 use cvgspec::analysis::confidence::{NoiseType, edf};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-/// σ²(τ) of the definition in double-double, streaming the window sums (no θ array: O(1) memory).
-fn reference(rate: &[f32], n: usize) -> f64 {
-    let x = |i: usize| Dd::from(f64::from(rate[i]));
-    let (mut a, mut b) = (Dd::ZERO, Dd::ZERO);
-    for i in 0..n {
-        a = a.add(x(i));
-        b = b.add(x(i + n));
-    }
-    let terms = rate.len() + 1 - 2 * n;
-    let mut sum = Dd::ZERO;
-    for k in 0..terms {
-        let d = b.sub(a);
-        sum = sum.add(d.mul(d));
-        if k + 1 < terms {
-            a = a.add(x(k + n)).sub(x(k));
-            b = b.add(x(k + 2 * n)).sub(x(k + n));
-        }
-    }
-    sum.div(Dd::from(2.0 * (n as f64) * (n as f64) * terms as f64))
-        .f64()
-}
 
 #[test]
 fn hundred_million_f32_samples() {
@@ -43,7 +21,7 @@ fn hundred_million_f32_samples() {
     assert_eq!(avar.points.len(), 26); // n = 1 … 2^25 < (1e8 − 1)/2
     // against the definition: the same ≤ 1e-12 as on short records (rounding does not grow with M)
     for p in [&avar.points[0], &avar.points[13], &avar.points[25]] {
-        let r = reference(&rate, p.n);
+        let r = streamed_avar(&rate, p.n);
         assert!(
             ((p.avar - r) / r).abs() <= 1e-12,
             "n {}: {} vs {r}",

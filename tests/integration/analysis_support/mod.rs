@@ -48,3 +48,26 @@ impl Dd {
         self.0 + self.1
     }
 }
+
+/// σ²(τ) of the 12.11.4.1.2 b) definition at cluster size `n` in double-double arithmetic, streaming
+/// the window sums S_A, S_B (no θ array: O(1) memory beside the record).
+pub fn streamed_avar<T: cvgspec::analysis::Sample>(rate: &[T], n: usize) -> f64 {
+    let x = |i: usize| Dd::from(rate[i].to_f64());
+    let (mut a, mut b) = (Dd::ZERO, Dd::ZERO);
+    for i in 0..n {
+        a = a.add(x(i));
+        b = b.add(x(i + n));
+    }
+    let terms = rate.len() + 1 - 2 * n;
+    let mut sum = Dd::ZERO;
+    for k in 0..terms {
+        let d = b.sub(a);
+        sum = sum.add(d.mul(d));
+        if k + 1 < terms {
+            a = a.add(x(k + n)).sub(x(k));
+            b = b.add(x(k + 2 * n)).sub(x(k + n));
+        }
+    }
+    sum.div(Dd::from(2.0 * (n as f64) * (n as f64) * terms as f64))
+        .f64()
+}
