@@ -12,6 +12,7 @@ mod resonator_rules;
 mod sarif_junit;
 mod schema;
 mod simulate_bench;
+mod simulate_bench_alignment;
 mod simulate_bench_bias;
 mod simulate_bench_sensitivity;
 mod spec_check;

@@ -265,7 +265,11 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials: none is an error. N, Q, the scale factor
+/// The examples' simulated findings at 100 trials. The only errors are the automotive and
+/// navigation misalignment repeatabilities (5.3.4.2): each repetition of 12.12.3.1 remounts the
+/// gyro within a perpendicularity (0.5 mrad, 5 urad) whose tilt, uniform within it, scatters each
+/// angle by 0.29 mrad and 2.9 urad (1σ) beside a limit of 1 mrad maximum spread over 11 runs and
+/// 5 urad 1σ. N, Q, the scale factor
 /// tolerance, linearity, asymmetry, temperature change, misalignment and turn-on time resolve in
 /// every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
@@ -286,12 +290,13 @@ fn the_examples_on_the_bench() {
                 "5.3.2.1.2",
                 "5.3.2.2.1",
                 "5.3.4.1",
+                "5.3.4.2",
                 "5.3.6.1",
                 "5.3.3.1.1",
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
             ],
-            &[],
+            &["5.3.4.2"],
         ),
         (
             "examples/navigation-hrg-whole-angle.yaml",
@@ -304,12 +309,13 @@ fn the_examples_on_the_bench() {
                 "5.3.2.1.2",
                 "5.3.2.2.1",
                 "5.3.4.1",
+                "5.3.4.2",
                 "5.3.6.1",
                 "5.3.3.1.1",
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
             ],
-            &[],
+            &["5.3.4.2"],
         ),
         (
             "examples/tactical-mems-digital.yaml",
@@ -322,6 +328,7 @@ fn the_examples_on_the_bench() {
                 "5.3.2.1.2",
                 "5.3.2.2.1",
                 "5.3.4.1",
+                "5.3.4.2",
                 "5.3.6.1",
                 "5.3.3.1.1",
                 "5.3.3.1.1",

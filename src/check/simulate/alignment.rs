@@ -16,13 +16,13 @@
 use std::f64::consts::{SQRT_2, TAU};
 
 use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated};
-use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
+use crate::analysis::misalignment::{Misalignment, PositionOutputs, input_axis_misalignment};
 use crate::check::consistency::read::{count, quantity, values};
 use crate::device::{Device, SceneParameters};
 use crate::model::Coefficients;
 use crate::quantity::format_sig;
-use crate::sim::{Quantization, Scene, Simulation};
-use crate::spec::{BlankValue, Spec};
+use crate::sim::{Conditions, Quantization, Scene, Simulation};
+use crate::spec::{BlankValue, Filled, Spec};
 
 /// Samples per table revolution of the simulated run.
 pub const SAMPLES_PER_REVOLUTION: f64 = 4.0;
@@ -30,6 +30,38 @@ pub const SAMPLES_PER_REVOLUTION: f64 = 4.0;
 const PROCEDURE: &str = "12.12";
 const REQUIREMENT: &str = "5.3.4.1";
 const FAMILY: u64 = 5;
+
+/// 12.12.4.1: δ1, δ2 and α of one run of `simulation` (the 12.12.3.1 scene at `table_rate`), its
+/// noise from the streams of trial id `id`.
+pub(super) fn measure(
+    simulation: &Simulation,
+    table_rate: f64,
+    seed: u64,
+    id: u64,
+) -> Result<Misalignment, BenchError> {
+    // [position 0, 90] × [positive, negative]: sum and count of the indicated rate.
+    let mut sums = [[(0.0f64, 0usize); 2]; 2];
+    simulation.run(seed, id, 4096, |chunk| {
+        for s in chunk {
+            let p = usize::from(s.position == Some(90));
+            let d = usize::from(s.direction == Some('-'));
+            sums[p][d].0 += s.rate;
+            sums[p][d].1 += 1;
+        }
+        Ok::<(), std::convert::Infallible>(())
+    })?;
+    let mean = |(s, n): (f64, usize)| s / n.max(1) as f64;
+    let position = |p: [(f64, usize); 2]| PositionOutputs {
+        positive: mean(p[0]),
+        negative: mean(p[1]),
+    };
+    Ok(input_axis_misalignment(
+        position(sums[0]),
+        position(sums[1]),
+        1.0,
+        table_rate,
+    )?)
+}
 
 /// One run of both positions through 12.12.4.1.
 struct AlignmentTrial {
@@ -39,35 +71,100 @@ struct AlignmentTrial {
 
 impl Trial for AlignmentTrial {
     fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
-        // [position 0, 90] × [positive, negative]: sum and count of the indicated rate.
-        let mut sums = [[(0.0f64, 0usize); 2]; 2];
-        self.simulation.run(seed, id, 4096, |chunk| {
-            for s in chunk {
-                let p = usize::from(s.position == Some(90));
-                let d = usize::from(s.direction == Some('-'));
-                sums[p][d].0 += s.rate;
-                sums[p][d].1 += 1;
-            }
-            Ok::<(), std::convert::Infallible>(())
-        })?;
-        let mean = |(s, n): (f64, usize)| s / n.max(1) as f64;
-        let position = |p: [(f64, usize); 2]| PositionOutputs {
-            positive: mean(p[0]),
-            negative: mean(p[1]),
-        };
-        let m =
-            input_axis_misalignment(position(sums[0]), position(sums[1]), 1.0, self.table_rate)?;
-        Ok(m.alpha)
+        Ok(measure(&self.simulation, self.table_rate, seed, id)?.alpha)
     }
 }
 
 /// The 12.12.3.1 positive table rate (the nominal of a toleranced value).
-fn table_rate(spec: &Spec) -> Option<(&crate::spec::Filled, f64)> {
+fn table_rate(spec: &Spec) -> Option<(&Filled, f64)> {
     values(spec, "12.12.3.1", "positive table rate").find_map(|f| match &f.value {
         BlankValue::Tolerance(t) => Some((f, t.nominal.si_difference())),
         BlankValue::Quantity(q) => Some((f, q.si_difference())),
         _ => None,
     })
+}
+
+/// The 12.12.3.1 run as stated: the device at every stated limit in the two positions and ± table
+/// rates, sampled [`SAMPLES_PER_REVOLUTION`] times per revolution.
+pub(super) struct AlignmentRun<'a> {
+    /// The device at every stated limit, at the simulated interval.
+    pub coefficients: Coefficients,
+    pub conditions: Conditions,
+    pub scene: Scene,
+    /// The simulated sample rate (Hz).
+    pub sample_rate: f64,
+    /// The positive table rate θ̇ (rad/s).
+    pub table_rate: f64,
+    /// Samples of one run (four segments).
+    pub samples: f64,
+    /// The stated table rate and revolutions, for a finding's related locations.
+    pub related: Vec<(&'a Filled, &'static str)>,
+}
+
+impl<'a> AlignmentRun<'a> {
+    /// The stated run of `spec`: `None` when 12.12.3.1 states neither a table rate nor a number of
+    /// revolutions, else the run or why it cannot be simulated.
+    pub fn from_spec(spec: &'a Spec) -> Option<Result<AlignmentRun<'a>, String>> {
+        let revolutions = count(spec, "12.12.3.1", "number of revolutions");
+        if table_rate(spec).is_none() && revolutions.is_none() {
+            return None;
+        }
+        Some(Self::stated(spec, revolutions))
+    }
+
+    fn stated(
+        spec: &'a Spec,
+        revolutions: Option<(&'a Filled, f64)>,
+    ) -> Result<AlignmentRun<'a>, String> {
+        let Some((rate_filled, rate)) = table_rate(spec).filter(|(_, r)| r.is_finite() && *r > 0.0)
+        else {
+            return Err("12.12.3.1 states no positive table rate".to_owned());
+        };
+        let turns = match revolutions {
+            Some((_, n)) if n.is_finite() && n > 0.0 => n,
+            _ => return Err("12.12.3.1 states no positive number of revolutions".to_owned()),
+        };
+        // Two positions × two directions of `turns` revolutions each.
+        let samples = 4.0 * (SAMPLES_PER_REVOLUTION * turns).round();
+        if samples > MAX_TRIAL_SAMPLES {
+            return Err(format!(
+                "{turns} revolutions need {} samples per trial at {} per revolution; the bench simulates at most {}",
+                format_sig(samples, 2),
+                SAMPLES_PER_REVOLUTION,
+                MAX_TRIAL_SAMPLES
+            ));
+        }
+        let sample_rate = SAMPLES_PER_REVOLUTION * rate / TAU;
+        let params = SceneParameters::from_spec(spec).map_err(|e| e.to_string())?;
+        let device = Device::from_spec(spec, 1.0 / sample_rate).map_err(|e| e.to_string())?;
+        let mut related = vec![(rate_filled, "positive table rate")];
+        if let Some((f, _)) = revolutions {
+            related.push((f, "number of revolutions"));
+        }
+        Ok(AlignmentRun {
+            coefficients: device.coefficients,
+            conditions: params.conditions(),
+            scene: Scene::Misalignment {
+                table_rate: rate,
+                revolutions: turns,
+            },
+            sample_rate,
+            table_rate: rate,
+            samples,
+            related,
+        })
+    }
+
+    /// The run's simulation of the device `c`.
+    pub fn simulation(&self, c: &Coefficients) -> Result<Simulation, BenchError> {
+        Ok(Simulation::new(
+            c,
+            &self.scene,
+            &self.conditions,
+            self.sample_rate,
+            Quantization::WhiteAngleNoise,
+        )?)
+    }
 }
 
 /// The misalignment bench of `spec`, when 5.3.4.1 is stated and the 12.12.3.1 run set up (its table
@@ -78,54 +175,17 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     else {
         return Vec::new();
     };
-    let revolutions = count(spec, "12.12.3.1", "number of revolutions");
-    if table_rate(spec).is_none() && revolutions.is_none() {
-        return Vec::new();
-    }
-    let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
-    let Some((rate_filled, rate)) = table_rate(spec).filter(|(_, r)| r.is_finite() && *r > 0.0)
-    else {
-        return not("12.12.3.1 states no positive table rate".to_owned());
+    let run = match AlignmentRun::from_spec(spec) {
+        None => return Vec::new(),
+        Some(Err(reason)) => return not_simulated(REQUIREMENT, PROCEDURE, reason),
+        Some(Ok(run)) => run,
     };
-    let turns = match revolutions {
-        Some((_, n)) if n.is_finite() && n > 0.0 => n,
-        _ => {
-            return not("12.12.3.1 states no positive number of revolutions".to_owned());
-        }
-    };
-    // Two positions × two directions of `turns` revolutions each.
-    let samples = 4.0 * (SAMPLES_PER_REVOLUTION * turns).round();
-    if samples > MAX_TRIAL_SAMPLES {
-        return not(format!(
-            "{turns} revolutions need {} samples per trial at {} per revolution; the bench simulates at most {}",
-            format_sig(samples, 2),
-            SAMPLES_PER_REVOLUTION,
-            MAX_TRIAL_SAMPLES
-        ));
-    }
-    let sample_rate = SAMPLES_PER_REVOLUTION * rate / TAU;
-    let setup = SceneParameters::from_spec(spec)
-        .map_err(BenchError::from)
-        .and_then(|p| Ok((p, Device::from_spec(spec, 1.0 / sample_rate)?)));
-    let (params, device) = match setup {
-        Ok(s) => s,
-        Err(e) => return not(e.to_string()),
-    };
-    let conditions = params.conditions();
-    let scene = Scene::Misalignment {
-        table_rate: rate,
-        revolutions: turns,
-    };
-    let coefficients: Coefficients = device.coefficients;
     let alpha = limit.si_difference();
-    let mut related = vec![(rate_filled, "positive table rate")];
-    if let Some((f, _)) = revolutions {
-        related.push((f, "number of revolutions"));
-    }
     let model = format!(
         "every stated term at its limit, ΘX = ΘY = f·α/√2; sampled {} times per revolution; fixture alignment not simulated",
         SAMPLES_PER_REVOLUTION
     );
+    let related = run.related.clone();
     vec![Ok(Bench {
         requirement: REQUIREMENT,
         procedure: PROCEDURE,
@@ -137,19 +197,12 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         related,
         model,
         prepare: Box::new(move |f| {
-            let mut c = coefficients.clone();
+            let mut c = run.coefficients.clone();
             c.misalignment_x = f * alpha / SQRT_2;
             c.misalignment_y = f * alpha / SQRT_2;
-            let simulation = Simulation::new(
-                &c,
-                &scene,
-                &conditions,
-                sample_rate,
-                Quantization::WhiteAngleNoise,
-            )?;
             Ok(Box::new(AlignmentTrial {
-                simulation,
-                table_rate: rate,
+                simulation: run.simulation(&c)?,
+                table_rate: run.table_rate,
             }) as Box<dyn Trial>)
         }),
     })]

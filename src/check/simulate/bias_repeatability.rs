@@ -59,7 +59,7 @@ pub fn expected_range(n: u32) -> f64 {
 
 /// The statistic a repeatability is stated as, as the bench runs it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Repeatability {
+pub(super) enum Repeatability {
     /// k σ: k times the sample standard deviation.
     Sigma(f64),
     /// The largest minus the smallest bias.
@@ -67,7 +67,7 @@ enum Repeatability {
 }
 
 impl Repeatability {
-    fn of(statistic: Statistic) -> Option<Repeatability> {
+    pub fn of(statistic: Statistic) -> Option<Repeatability> {
         Some(match statistic {
             Statistic::OneSigma => Repeatability::Sigma(1.0),
             Statistic::TwoSigma => Repeatability::Sigma(2.0),
@@ -78,7 +78,7 @@ impl Repeatability {
     }
 
     /// σ of the turn-on bias of a device whose statistic over `n` runs is `value`.
-    fn sigma(self, value: f64, n: u32) -> f64 {
+    pub fn sigma(self, value: f64, n: u32) -> f64 {
         match self {
             Repeatability::Sigma(k) => value / k,
             Repeatability::Range => value / expected_range(n),
@@ -86,7 +86,7 @@ impl Repeatability {
     }
 
     /// 12.11.4.2: the statistic of the biases.
-    fn estimate(self, biases: &[f64]) -> Result<f64, BenchError> {
+    pub fn estimate(self, biases: &[f64]) -> Result<f64, BenchError> {
         let s = spread(biases).map_err(|e| BenchError::Parameter(e.to_string()))?;
         Ok(match self {
             Repeatability::Sigma(k) => k * s.std_dev,

@@ -87,7 +87,7 @@ const REASONS: [(&str, &str); 23] = [
     ),
     (
         "5.3.4.2",
-        "8.3 has no run-to-run misalignment change and 12.12 states no number of repetitions",
+        "the repeatability bench needs a positive 5.3.4.2 limit",
     ),
     (
         "5.3.4.3",

@@ -15,6 +15,7 @@
 //! their count of passes is kept, which is the same for any number of threads.
 
 mod alignment;
+mod alignment_repeatability;
 mod asymmetry;
 mod bias;
 mod bias_repeatability;
@@ -389,6 +390,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .chain(asymmetry::benches(spec))
         .chain(scale_factor_sensitivity::benches(spec))
         .chain(alignment::benches(spec))
+        .chain(alignment_repeatability::benches(spec))
         .chain(turn_on::benches(spec))
         .chain(bias::benches(spec))
         .chain(bias_repeatability::benches(spec))
