@@ -217,3 +217,24 @@ fn a_document_without_repetitions_or_statistic_lists_it_not_simulated() {
         "the repeatability bench needs a positive 5.3.4.2 limit"
     );
 }
+
+#[test]
+fn the_repeatability_bench_is_the_same_on_any_number_of_threads() {
+    let spec = load_text(UNRESOLVED, &text(UNRESOLVED));
+    let settings = Settings {
+        trials: 40,
+        seed: 7,
+    };
+    let with = |threads: usize| {
+        let report = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| simulate::bench(&spec, settings));
+        SimulationResult {
+            seconds: 0.0,
+            ..repeatability(&report.results).clone()
+        }
+    };
+    assert_eq!(with(1), with(2));
+}
