@@ -31,6 +31,7 @@ mod sim_markov_flicker;
 mod sim_noise;
 mod sim_scene;
 mod simulate_bench;
+mod simulate_bench_alignment;
 mod simulate_bench_bias;
 mod simulate_bench_sensitivity;
 mod spec_check;
