@@ -739,7 +739,9 @@ tests:
     sensitivities:
       classes: [qualification]
     setup:
-      alignment: 0.5 mrad
+      # each 12.12.3.2 repetition remounts the gyro: 0.5 mrad of perpendicularity would scatter the
+      # angles by 0.29 mrad (1σ) against the 1 mrad spread of 5.3.4.2 (check --simulate found r > 2)
+      alignment: 0.1 mrad
       table_rate: 1.745 rad/s ± 0.0017 rad/s
       revolutions: 10
       rate_match: 0.0002 rad/s

@@ -249,7 +249,9 @@ requirements:
     misalignment:
       limit: 100 urad
     repeatability:
-      limit: 5 urad
+      # 10 urad, not 5: each 12.12.3.2 repetition remounts the gyro within the 5 urad perpendicularity
+      # of 12.12.3.1, which alone scatters the angles by 2.9 urad (1σ) (check --simulate found r > 2)
+      limit: 10 urad
       statistic: 1-sigma
     sensitivities:
       remarks: Misalignment change over -40 degC to 71 degC below 5 urad; under 98.1 m/s^2 below 2 urad.

@@ -265,11 +265,10 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials. The only errors are the automotive and
-/// navigation misalignment repeatabilities (5.3.4.2): each repetition of 12.12.3.1 remounts the
-/// gyro within a perpendicularity (0.5 mrad, 5 urad) whose tilt, uniform within it, scatters each
-/// angle by 0.29 mrad and 2.9 urad (1σ) beside a limit of 1 mrad maximum spread over 11 runs and
-/// 5 urad 1σ. N, Q, the scale factor
+/// The examples' simulated findings at 100 trials: no errors. (The misalignment repeatability of
+/// 5.3.4.2 was an error in the automotive and navigation examples until their perpendicularity and
+/// limit were changed: each repetition of 12.12.3.1 remounts the gyro within a perpendicularity whose
+/// tilt scatters each angle by a third of it, 1σ.) N, Q, the scale factor
 /// tolerance, linearity, asymmetry, temperature change, misalignment and turn-on time resolve in
 /// every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
@@ -296,7 +295,7 @@ fn the_examples_on_the_bench() {
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
             ],
-            &["5.3.4.2"],
+            &[],
         ),
         (
             "examples/navigation-hrg-whole-angle.yaml",
@@ -315,7 +314,7 @@ fn the_examples_on_the_bench() {
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
             ],
-            &["5.3.4.2"],
+            &[],
         ),
         (
             "examples/tactical-mems-digital.yaml",
