@@ -13,6 +13,7 @@ mod sarif_junit;
 mod schema;
 mod simulate_bench;
 mod simulate_bench_bias;
+mod simulate_bench_rate_limits;
 mod simulate_bench_sensitivity;
 mod spec_check;
 mod testability;

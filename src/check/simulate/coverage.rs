@@ -14,18 +14,14 @@ const DATA_PRODUCING: [&str; 10] = [
 ];
 
 /// Requirement-specific reasons, most specific clause first.
-const REASONS: [(&str, &str); 23] = [
-    (
-        "5.3.1",
-        "the 12.10.4 verdict is the linearity of the 12.9 fit at the input rate limits; the bench simulates that fit for 5.3.2.1.1",
-    ),
+const REASONS: [(&str, &str); 22] = [
     (
         "5.3.2.1.1",
         "only the linearity error of full scale is simulated: a limit relative to output needs a model of the residuals' shape that Part I does not give",
     ),
     (
         "5.3.2.1.3",
-        "8.3 has no run-to-run scale factor change and 12.9.3 states no number of repeated series",
+        "12.9.4.2.3 reduces the change between periods of operation, and the document has no place to state how many periods 12.9.3.1 is repeated over: the measurements per rate of 12.9.3.1 are taken in one period",
     ),
     (
         "5.3.2.1.4",

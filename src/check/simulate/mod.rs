@@ -21,6 +21,7 @@ mod bias_repeatability;
 mod bias_temperature;
 mod coverage;
 mod drift;
+mod input_rate_limits;
 mod resolution;
 mod scale_factor;
 mod scale_factor_sensitivity;
@@ -393,6 +394,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .chain(bias::benches(spec))
         .chain(bias_repeatability::benches(spec))
         .chain(bias_temperature::benches(spec))
+        .chain(input_rate_limits::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),
             Err(n) => verified(n.requirement, n.procedure),
