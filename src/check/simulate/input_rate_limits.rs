@@ -31,15 +31,17 @@
 //! Reduction: as in [`super::scale_factor`], only measurement means enter the fit, so the record is
 //! sampled a few times per revolution. Clipping acts on samples, and it changes their mean only for a
 //! sample whose noise reaches the margin between the table rate and the device's limit (at least
-//! 0.2 × the limit at every simulated fraction), which a gyro's noise at that sample interval does not.
+//! 0.2 × the limit at every simulated fraction); a document whose gyro noise at the bench's sample
+//! interval comes within five standard deviations of it is listed, not run.
 
 use std::sync::Arc;
 
 use super::scale_factor::{Row, Series, describe};
-use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated};
+use super::{Bench, BenchError, Candidate, FRACTIONS, MAX_TRIAL_SAMPLES, Trial, not_simulated};
 use crate::analysis::scale_factor::{RateMeasurement, ScaleFactorResult, scale_factor};
 use crate::check::consistency::read::{quantity, values};
 use crate::device::{Device, SceneParameters};
+use crate::model::NoiseCoefficients;
 use crate::quantity::{Quantity, format_sig};
 use crate::sim::Simulation;
 use crate::spec::{Filled, Spec};
@@ -51,6 +53,25 @@ const FAMILY: u64 = 16;
 /// Two rates are the same table point when they differ by less than this relative amount (unit
 /// conversion round-off only).
 const SAME_RATE: f64 = 1e-9;
+
+/// How many standard deviations of a sample's noise must fit in the [`margin`].
+const NOISE_SIGMAS: f64 = 5.0;
+
+/// The smallest distance between a simulated device's limit and the stated one, relative to the
+/// stated one: min |1/f − 1| over the fractions (0.2, at f = 1.25).
+fn margin() -> f64 {
+    FRACTIONS
+        .iter()
+        .map(|f| (1.0 / f - 1.0).abs())
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The rate noise of one sample of interval `tau` (s), as the Allan deviation of the white terms
+/// at τ = `tau`, √(N²/τ + 3Q²/τ²) (12.11.4.1.2 b): the terms that dominate at the shortest τ,
+/// of the order of a sample's own deviation.
+fn sample_noise(noise: &NoiseCoefficients, tau: f64) -> f64 {
+    (noise.n.powi(2) / tau + 3.0 * (noise.q / tau).powi(2)).sqrt()
+}
 
 /// The outermost stated input rate limits (5.3.1: one positive and one negative blank per range).
 /// A document that states one direction only states it for both.
@@ -236,6 +257,8 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     };
     let (positive, negative) = (limits.positive(), limits.negative());
     let (rows, added) = with_limit_points(&stated, [positive, -negative]);
+    let unit = &limits.positive.1.unit;
+    let in_unit = |si: f64| format!("{} {unit}", format_sig(unit.from_si(si), 3));
     let prepared = (|| {
         if rows.len() < 2 {
             return Err(BenchError::Parameter(
@@ -254,13 +277,22 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         let mut c = Device::from_spec(spec, series.interval())?.coefficients;
         // The verdict's own quantity, at its nominal zero.
         c.scale_factor_nonlinearity = 0.0;
+        let noise = sample_noise(&c.noise, series.interval());
+        let margin = margin() * positive.min(negative);
+        if NOISE_SIGMAS * noise > margin {
+            return Err(BenchError::Parameter(format!(
+                "the gyro's noise at the bench's sample interval of {} s ({}, times {NOISE_SIGMAS}) reaches the {} between the table and a simulated device's limit, where clipping would change the measurement means",
+                format_sig(series.interval(), 3),
+                in_unit(noise),
+                in_unit(margin)
+            )));
+        }
         Ok(Arc::new(series.simulation(&c)?))
     })();
     let simulation = match prepared {
         Ok(s) => s,
         Err(e) => return not(e.to_string()),
     };
-    let unit = &limits.positive.1.unit;
     let added = if added.is_empty() {
         "the tabulation measures both limits".to_owned()
     } else {
@@ -268,7 +300,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             "12.10.3 adds the limit points {} the tabulation lacks",
             added
                 .iter()
-                .map(|r| Quantity::from_si(*r, unit.clone()).to_string())
+                .map(|r| in_unit(*r))
                 .collect::<Vec<_>>()
                 .join(" and ")
         )
@@ -389,6 +421,35 @@ mod tests {
             // The verdict's direction: a device stopping short of the stated limits fails.
             assert_eq!(reported <= linearity, f < 1.0, "f = {f}: {reported}");
         }
+    }
+
+    #[test]
+    fn noise_that_clipping_would_bias_is_listed_not_run() {
+        assert!((margin() - 0.2).abs() < 1e-15);
+        // 1000 deg/√h is 16.7 deg/√s; sampled at 4 per turn of 300 deg/s (0.3 s) a sample's noise
+        // is 16.7/√0.3 = 30.4 deg/s, five times which exceeds the 60 deg/s margin at 300 deg/s.
+        let text = document().replacen(
+            "requirements:\n",
+            "requirements:\n  drift_rate:\n    random:\n      angle_random_walk:\n        limit: 1000 deg/sqrt(h)\n",
+            1,
+        );
+        let spec = crate::spec::load("t.yaml", text.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        let listed = benches(&spec).pop().unwrap().err().expect("listed");
+        assert!(
+            listed
+                .reason
+                .contains("(30.4 deg/s, times 5) reaches the 60.0 deg/s between"),
+            "{}",
+            listed.reason
+        );
+        // A thousandth of that noise is run.
+        let text = text.replace("limit: 1000 deg/sqrt(h)", "limit: 1 deg/sqrt(h)");
+        let spec = crate::spec::load("t.yaml", text.as_bytes(), Default::default())
+            .spec
+            .unwrap();
+        assert!(benches(&spec).pop().unwrap().is_ok());
     }
 
     #[test]
