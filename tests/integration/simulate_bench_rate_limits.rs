@@ -262,3 +262,56 @@ fn scale_factor_repeatability_is_listed_with_its_reason() {
     // The other 12.9 limits are still on the bench.
     assert!(report.results.iter().any(|r| r.requirement == "5.3.1"));
 }
+
+#[test]
+fn a_tabulation_beyond_the_limits_fails_devices_that_meet_them() {
+    // The 300 deg/s lines moved to 400 deg/s, past the ±300 deg/s limits (12.10.3 adds ±300 deg/s
+    // back). A device following to 2 × the limits passes on the asymmetry's residual alone; one
+    // holding at 1.25 × the limits, 375 deg/s, leaves the line through its odd outputs at 400, 300,
+    // 100 and 10 deg/s with slope (400·375 + 300² + 100² + 10²)/(400² + 300² + 100² + 10²) = 0.962,
+    // and the 400 deg/s points 400 − 375/0.962 = 12 deg/s, 3.0 % of full scale, off it (the even
+    // asymmetry residual and the noise are below 0.01 %): p = 1, 0, 0, 0. p crosses 0.95 a
+    // twentieth of the way from 0.5 to 0.8 in log f, so r = 1/(0.5·1.6^0.05): a warning.
+    let text = text();
+    assert_eq!(text.matches("input_rate: 300 deg/s").count(), 2);
+    let text = text.replace("input_rate: 300 deg/s", "input_rate: 400 deg/s");
+    let report = simulate::check(
+        "t.yaml",
+        text.as_bytes(),
+        Options::default(),
+        Settings {
+            trials: 50,
+            ..Settings::default()
+        },
+    );
+    let r = report
+        .simulation
+        .iter()
+        .find(|r| r.requirement == "5.3.1")
+        .expect("5.3.1 on the bench");
+    assert!(
+        r.model
+            .contains("12.10.3 adds the limit points 300 deg/s and -300 deg/s"),
+        "{}",
+        r.model
+    );
+    assert_eq!(r.pass_probability, [1.0, 0.0, 0.0, 0.0]);
+    let expected = 1.0 / (0.5 * 1.6f64.powf(0.05));
+    let factor = r.resolution_factor.expect("resolved within the fractions");
+    assert!((factor - expected).abs() < 1e-12, "{factor}");
+    let found: Vec<_> = report
+        .report
+        .diagnostics
+        .iter()
+        .filter(|d| d.code == simulate::CODE && d.clauses.first().is_some_and(|c| c == "5.3.1"))
+        .collect();
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert_eq!(found[0].severity, Severity::Warning);
+    assert!(
+        found[0]
+            .message
+            .contains("resolution factor r = 1.95 > 1.25"),
+        "{}",
+        found[0].message
+    );
+}
