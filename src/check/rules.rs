@@ -399,6 +399,12 @@ pub const RULES: &[Rule] = &[
         "gyro noise (N/√T over the revolutions at a rate, 95 %) and the LSB of an angle output do not resolve the linearity or asymmetry limit (r > 2 error, r > 1.25 warning)",
     ),
     rule(
+        "testability/linearity-asymmetry",
+        Warning,
+        "5.3.2.1.1, 5.3.2.1.2, 12.9.3.1, 12.9.4.1, 12.9.4.2.1",
+        "a gyro at the asymmetry limit exceeds the linearity error of output through the 12.9.4.1 line over the tabulated rates, whose intercept takes the mean of the even term (A/2)·S·abs(Ω) (r > 1.25; a warning, one line over both directions assumed)",
+    ),
+    rule(
         "testability/transfer-function-frequencies",
         Error,
         "12.15.3, 5.3.11, X.12.15.frequencies",

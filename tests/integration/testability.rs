@@ -228,3 +228,39 @@ fn long_measurements_resolve_linearity_and_asymmetry() {
         Vec::<serde_json::Value>::new()
     );
 }
+
+#[test]
+fn asymmetry_at_its_limit_breaks_the_linearity_of_output() {
+    // ±1, ±10, ±100 deg/s: the line's intercept is A/2 × the mean |Ω| of 37 deg/s, so at 1 deg/s
+    // the residual is A/2 × 36 of the output = 50 ppm × 36 = 1800 ppm, 360 % of 500 ppm
+    let found = findings("linearity-asymmetry.yaml");
+    let (message, clauses, severity, line) = parts(only(&found, "testability/linearity-asymmetry"));
+    // a warning: 12.9.4.2.1 also allows the error over a limited range or after compensation
+    assert_eq!(severity, "warning");
+    assert_eq!(line, 9);
+    assert_eq!(
+        clauses,
+        [
+            "5.3.2.1.1",
+            "5.3.2.1.2",
+            "12.9.3.1",
+            "12.9.4.1",
+            "12.9.4.2.1"
+        ]
+    );
+    for text in [
+        "asymmetry limit 100 ppm",
+        "A/2 × 36.0 = 1.80e3 ppm of output at 1 deg/s (12.9.3.1, line 17)",
+        "360 % of the limit",
+        "> 2",
+        "this assumes one line",
+    ] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+    // the same table against 1 % of output: 1800 ppm is 18 %, r = 1/(1 − 0.18) = 1.22 ≤ 1.25
+    let found = findings("linearity-asymmetry-loose.yaml");
+    assert!(
+        all(&found, "testability/linearity-asymmetry").is_empty(),
+        "{found:#?}"
+    );
+}

@@ -5,6 +5,7 @@
 
 mod alignment;
 mod drift;
+mod linearity;
 mod reliability;
 mod scale_factor;
 mod transfer;
@@ -21,7 +22,7 @@ pub const WARNING_FACTOR: f64 = 1.25;
 
 /// Every testability finding of a specification.
 pub fn check(spec: &Spec) -> Vec<Diagnostic> {
-    let rules: [fn(&Spec) -> Vec<Diagnostic>; 14] = [
+    let rules: [fn(&Spec) -> Vec<Diagnostic>; 15] = [
         drift::earth_rate,
         drift::bias_wander,
         drift::record_length,
@@ -33,6 +34,7 @@ pub fn check(spec: &Spec) -> Vec<Diagnostic> {
         scale_factor::tilt_acceleration,
         scale_factor::table,
         scale_factor::measurement_noise,
+        linearity::asymmetry_residual,
         transfer::frequencies,
         turn_on::table_rate,
         turn_on::tolerance,
