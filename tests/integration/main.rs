@@ -32,6 +32,7 @@ mod sim_noise;
 mod sim_scene;
 mod simulate_bench;
 mod simulate_bench_bias;
+mod simulate_bench_ramp;
 mod simulate_bench_sensitivity;
 mod spec_check;
 mod testability;

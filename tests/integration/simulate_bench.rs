@@ -265,7 +265,9 @@ fn bad_trial_counts_are_usage_errors() {
     assert_eq!(cvgspec(&["check", "--trials", "10", GOOD]).code, 2);
 }
 
-/// The examples' simulated findings at 100 trials: none is an error. N, Q, the scale factor
+/// The examples' simulated findings at 100 trials: the only error is the ramp sensitivity
+/// 5.3.3.1.2.d, which the literal 12.11.4.3.2 reduction cannot resolve beside each example's DT
+/// (DT·ΔT/Ṫ is 5 to 31 times the DṪ limit: `simulate_bench_ramp`). N, Q, the scale factor
 /// tolerance, linearity, asymmetry, temperature change, misalignment and turn-on time resolve in
 /// every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the
@@ -290,8 +292,9 @@ fn the_examples_on_the_bench() {
                 "5.3.3.1.1",
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
+                "5.3.3.1.2.d",
             ],
-            &[],
+            &["5.3.3.1.2.d"],
         ),
         (
             "examples/navigation-hrg-whole-angle.yaml",
@@ -308,8 +311,9 @@ fn the_examples_on_the_bench() {
                 "5.3.3.1.1",
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
+                "5.3.3.1.2.d",
             ],
-            &[],
+            &["5.3.3.1.2.d"],
         ),
         (
             "examples/tactical-mems-digital.yaml",
@@ -326,8 +330,9 @@ fn the_examples_on_the_bench() {
                 "5.3.3.1.1",
                 "5.3.3.1.1",
                 "5.3.3.1.2.b",
+                "5.3.3.1.2.d",
             ],
-            &[],
+            &["5.3.3.1.2.d"],
         ),
     ];
     assert_eq!(

@@ -230,7 +230,7 @@ fn the_examples_on_the_bias_bench() {
         let ours: Vec<&SimulationResult> = report
             .results
             .iter()
-            .filter(|r| r.procedure.starts_with("12.11.4"))
+            .filter(|r| r.procedure.starts_with("12.11.4") && r.requirement != "5.3.3.1.2.d")
             .collect();
         let symbols: Vec<&str> = ours.iter().map(|r| r.symbol).collect();
         assert_eq!(symbols, ["DF", "bias repeatability", "DT"], "{path}");

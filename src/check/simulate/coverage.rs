@@ -14,7 +14,7 @@ const DATA_PRODUCING: [&str; 10] = [
 ];
 
 /// Requirement-specific reasons, most specific clause first.
-const REASONS: [(&str, &str); 23] = [
+const REASONS: [(&str, &str); 22] = [
     (
         "5.3.1",
         "the 12.10.4 verdict is the linearity of the 12.9 fit at the input rate limits; the bench simulates that fit for 5.3.2.1.1",
@@ -43,10 +43,6 @@ const REASONS: [(&str, &str); 23] = [
     (
         "5.3.3.1.2.c",
         "the simulated mounting is isothermal: 12.11.3.3 states no temperature gradient",
-    ),
-    (
-        "5.3.3.1.2.d",
-        "12.11.4.3.2 states no averaging time for the bias during the ramp and, as stated, charges DT·(T_end − T_start) to the ramp rate",
     ),
     ("5.3.3.1.2.e", "8.3 has no drift hysteresis term"),
     (

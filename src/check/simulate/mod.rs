@@ -17,6 +17,7 @@
 mod alignment;
 mod asymmetry;
 mod bias;
+mod bias_ramp;
 mod bias_repeatability;
 mod bias_temperature;
 mod coverage;
@@ -393,6 +394,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .chain(bias::benches(spec))
         .chain(bias_repeatability::benches(spec))
         .chain(bias_temperature::benches(spec))
+        .chain(bias_ramp::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),
             Err(n) => verified(n.requirement, n.procedure),
