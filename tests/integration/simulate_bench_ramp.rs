@@ -288,3 +288,52 @@ fn the_ramp_bench_is_reproducible() {
     assert_eq!(zero(ramp(&one.results)), zero(ramp(&two.results)));
     assert_eq!(one.diagnostics, two.diagnostics);
 }
+
+/// The examples as written: each states DT beside its DṪ limit, and the literal reduction charges
+/// DT·ΔT/Ṫ to DṪ: 0.25 × 125 °C / (1/60 °C/s) = 1875, 4 × 125 / (2/60) = 15000 and
+/// 0.0002 × 111 / (0.5/60) = 2.66 (deg/h)/(degC/s) against limits of 60, 1800 and 0.5, c = 31.2,
+/// 8.33 and 5.33 times the limit. The last window reads 95 % of ΔT, so at f = 0.5 the estimate is
+/// about (0.5 + 0.95·c) × the limit; to pass, the noise would have to cancel at least 90 % of
+/// DT·ΔT, while its 1σ over the ramp is at most a seventh of DT·ΔT (K·√T = 4.3 of 31 deg/h
+/// tactical, 51 of 500 deg/h automotive; the navigation flicker floor 0.002 of 0.022 deg/h): more
+/// than six σ, so no trial passes at any fraction, and 10 trials show it.
+#[test]
+fn the_examples_ramp_limits_are_charged_their_dt_times_the_swing() {
+    for (path, line, charged) in [
+        (
+            "examples/automotive-open-loop-analog.yaml",
+            180,
+            "the DT limit 4 (deg/h)/degC over the 125 °C ramp at 2 degC/min alone charges 15000 (deg/h)/(degC/s) to the ramp sensitivity, 8.33 × its limit 1800 (deg/h)/(degC/s)",
+        ),
+        (
+            "examples/navigation-hrg-whole-angle.yaml",
+            198,
+            "the DT limit 0.0002 (deg/h)/degC over the 111 °C ramp at 0.5 degC/min alone charges 2.66 (deg/h)/(degC/s) to the ramp sensitivity, 5.33 × its limit 0.5 (deg/h)/(degC/s)",
+        ),
+        (
+            "examples/tactical-mems-digital.yaml",
+            184,
+            "the DT limit 0.25 (deg/h)/degC over the 125 °C ramp at 1 degC/min alone charges 1875 (deg/h)/(degC/s) to the ramp sensitivity, 31.2 × its limit 60 (deg/h)/(degC/s)",
+        ),
+    ] {
+        let report = simulate::bench(
+            &load_text(path, &fixture(path)),
+            Settings {
+                trials: 10,
+                ..Settings::default()
+            },
+        );
+        let r = ramp(&report.results);
+        assert_eq!(r.pass_probability, [0.0; 4], "{path}: {r:?}");
+        assert!(r.resolution_factor.is_none(), "{path}");
+        let d = report
+            .diagnostics
+            .iter()
+            .find(|d| d.clauses.first().is_some_and(|c| c == "5.3.3.1.2.d"))
+            .unwrap_or_else(|| panic!("{path}: {:?}", report.diagnostics));
+        assert_eq!(d.severity, cvgspec::diagnostic::Severity::Error, "{path}");
+        assert_eq!(d.clauses, CLAUSES, "{path}");
+        assert!(d.message.contains(charged), "{path}: {}", d.message);
+        assert_eq!(d.location.map(|l| l.line), Some(line), "{path}");
+    }
+}

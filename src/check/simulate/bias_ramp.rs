@@ -326,10 +326,16 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     {
         let swing = (ramp.end_c - ramp.start_c).abs();
         let charged = dt.abs() * swing / ramp.rate;
+        // In the limit's unit; whole numbers above 1000 in full (1875, not 1.87e3).
+        let shown = charged / limit.unit.si_factor();
+        let shown = if (1e3..1e15).contains(&shown) {
+            format!("{shown:.0} {}", limit.unit)
+        } else {
+            show(charged, &limit.unit)
+        };
         model.push_str(&format!(
-            "; 12.11.4.3.2 as written does not remove DT·ΔT: the DT limit {dt_q} over the {} °C ramp at {rate_text} alone charges {} to the ramp sensitivity, {} × its limit {limit}",
+            "; 12.11.4.3.2 as written does not remove DT·ΔT: the DT limit {dt_q} over the {} °C ramp at {rate_text} alone charges {shown} to the ramp sensitivity, {} × its limit {limit}",
             format_sig(swing, 3),
-            show(charged, &limit.unit),
             format_sig(charged / rate_limit, 3),
         ));
         related.push((dt_f, "5.3.3.1.2.b DT"));
