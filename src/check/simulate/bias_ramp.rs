@@ -24,7 +24,7 @@
 //! √(2 ln W) σ (2.1 σ for W = 10), the rate random walk's change K·√t grows with the time t from
 //! the stabilization whatever the window, and the linearly rising DT·ΔT is read at the centre of
 //! the last window, ΔT·(1 − 1/(2W)) (5 % short for W = 10). Ten windows of a tenth of the ramp each
-//! are the choice; the finding states w and what N and K give over it.
+//! are the choice; the finding states w and what N, B and K give over it beside DṪ·Ṫ at the limit.
 //!
 //! As written, 12.11.4.3.2 does not remove DT·ΔT: a device at the DT limit shows DT·ΔT/Ṫ of ramp
 //! sensitivity before any DṪ, and the finding states that number beside the limit.
@@ -293,6 +293,13 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
             format_sig(noise.n / window.sqrt() / DEG_PER_HOUR, 2)
         ));
     }
+    if noise.b > 0.0 {
+        // The flicker floor of the Allan deviation of 12.11.4.1.2 b): √(2 ln 2/π)·B = 0.664·B.
+        spread.push(format!(
+            "the flicker floor 0.664·B = {} deg/h",
+            format_sig(0.664 * noise.b / DEG_PER_HOUR, 2)
+        ));
+    }
     if noise.k > 0.0 {
         spread.push(format!(
             "K·√T = {} deg/h over the ramp",
@@ -302,7 +309,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     let spread = if spread.is_empty() {
         String::new()
     } else {
-        format!(": {}", spread.join(" and "))
+        format!(": {}", spread.join(", "))
     };
     let mut model = format!(
         "DṪ = f × the limit (DṪ·Ṫ = {} deg/h at the limit); {} min at the start temperature (drawn within {} to {} °C), then ramped to {} °C at {rate_text} ({} min); the bias averaged over {WINDOWS} windows of {} s, an assumed averaging time (12.11.4.3.2 states none){spread}; its largest change from the stabilization mean divided by {rate_text}; every other stated term at its limit; simulated every {} s ({} samples)",
