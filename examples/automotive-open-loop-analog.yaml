@@ -177,7 +177,12 @@ requirements:
       temperature_gradient:
         limit: 50 (deg/h)/(degC/m)
       temperature_ramp:
-        limit: 1800 (deg/h)/(degC/s)
+        applicable: false
+        reason: >-
+          Not stated: 12.11.4.3.2 divides the largest bias change over the 12.11.3.3.2 ramp by the
+          ramp rate, which charges the static sensitivity of 5.3.3.1.2.b to it, DT·ΔT/Ṫ =
+          4 (deg/h)/degC × 125 °C / (2 °C/min) = 15000 (deg/h)/(degC/s), 8.3 times a limit of 1800 (cvgspec check --simulate); the bias budget of 5.3.3.1.1 bounds the ramp
+          effects instead.
       temperature_hysteresis:
         range: -40 .. 85 degC
         limit: 40 deg/h

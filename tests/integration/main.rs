@@ -33,6 +33,7 @@ mod sim_scene;
 mod simulate_bench;
 mod simulate_bench_alignment;
 mod simulate_bench_bias;
+mod simulate_bench_ramp;
 mod simulate_bench_rate_limits;
 mod simulate_bench_sensitivity;
 mod spec_check;

@@ -268,7 +268,9 @@ fn bad_trial_counts_are_usage_errors() {
 /// The examples' simulated findings at 100 trials: no errors. (The misalignment repeatability of
 /// 5.3.4.2 was an error in the automotive and navigation examples until their perpendicularity and
 /// limit were changed: each repetition of 12.12.3.1 remounts the gyro within a perpendicularity whose
-/// tilt scatters each angle by a third of it, 1σ.) N, Q, the scale factor
+/// tilt scatters each angle by a third of it, 1σ. The ramp sensitivity 5.3.3.1.2.d is not
+/// applicable in the examples: the literal 12.11.4.3.2 reduction charges DT·ΔT/Ṫ, 5 to 31 times its
+/// limit, `simulate_bench_ramp`.) N, Q, the scale factor
 /// tolerance, linearity, asymmetry, temperature change, misalignment and turn-on time resolve in
 /// every example that states them (r at its floor of 1.22); K, read only in the last octaves of each
 /// record, and the tactical B, read where N and K leave little plateau, are warnings that the

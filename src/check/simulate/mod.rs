@@ -18,6 +18,7 @@ mod alignment;
 mod alignment_repeatability;
 mod asymmetry;
 mod bias;
+mod bias_ramp;
 mod bias_repeatability;
 mod bias_temperature;
 mod coverage;
@@ -397,6 +398,7 @@ pub fn bench(spec: &Spec, settings: Settings) -> BenchReport {
         .chain(bias_repeatability::benches(spec))
         .chain(bias_temperature::benches(spec))
         .chain(input_rate_limits::benches(spec))
+        .chain(bias_ramp::benches(spec))
         .filter(|c| match c {
             Ok(b) => verified(b.requirement, b.procedure),
             Err(n) => verified(n.requirement, n.procedure),
