@@ -197,8 +197,8 @@ pub fn cluster_sizes(samples: usize, tau0: f64, taus: &TauSet) -> Result<Vec<usi
 }
 
 /// 12.11.4.1.2 b) The overlapping Allan variance of rate samples `rate` taken every `tau0` seconds.
-/// The samples are copied into a work buffer of one f64 each; [`overlapping_allan_variance_owned`]
-/// works in the memory of a record the caller hands over instead.
+/// The local sums are formed in a work buffer of one f64 per sample; [`overlapping_allan_variance_owned`]
+/// forms them in the memory of a record the caller hands over instead.
 pub fn overlapping_allan_variance<T: Sample>(
     rate: &[T],
     tau0: f64,
@@ -206,9 +206,7 @@ pub fn overlapping_allan_variance<T: Sample>(
 ) -> Result<AllanVariance, AllanError> {
     check_record(rate)?;
     let ns = cluster_sizes(rate.len(), tau0, taus)?;
-    let mut work = huge_page_buffer(rate.len());
-    work.extend(rate.iter().map(|v| v.to_f64()));
-    Ok(allan_points(&BlockSums::new(work), tau0, &ns))
+    Ok(allan_points(&BlockSums::copied(rate), tau0, &ns))
 }
 
 /// [`overlapping_allan_variance`] of a record handed over by the caller: the local sums overwrite the
@@ -221,7 +219,7 @@ pub fn overlapping_allan_variance_owned(
 ) -> Result<AllanVariance, AllanError> {
     check_record(&rate)?;
     let ns = cluster_sizes(rate.len(), tau0, taus)?;
-    Ok(allan_points(&BlockSums::new(rate), tau0, &ns))
+    Ok(allan_points(&BlockSums::in_place(rate), tau0, &ns))
 }
 
 /// σ²(τ) = Σ (S_B − S_A)² / (2 n² (M + 1 − 2n)) for each cluster size of `ns`.
@@ -263,44 +261,27 @@ struct BlockSums {
 
 impl BlockSums {
     /// Turns the samples of `record` into local sums, in place.
-    fn new(mut local: Vec<f64>) -> Self {
+    fn in_place(mut local: Vec<f64>) -> Self {
+        let (first, offset) = centring(&local);
+        let totals = scan(&mut local, |_, v| (v - first) - offset);
+        BlockSums::from_scan(local, &totals)
+    }
+
+    /// The local sums of `rate` in a new buffer: the same operations as [`BlockSums::in_place`],
+    /// reading each sample from `rate` instead of from its slot, so the same bits.
+    fn copied<T: Sample>(rate: &[T]) -> Self {
+        let (first, offset) = centring(rate);
+        let mut local = huge_page_buffer(rate.len());
+        let totals = scan(&mut local, |i, _| (rate[i].to_f64() - first) - offset);
+        BlockSums::from_scan(local, &totals)
+    }
+
+    /// The checkpoints from the block totals of [`scan`]: C(b + 1) − C(b) is exactly the chain the
+    /// local sums of block b come from.
+    fn from_scan(local: Vec<f64>, totals: &[[f64; 2]]) -> Self {
         let m = local.len();
-        let first = local[0];
-        // any constant centres the record; the mean of every OFFSET_STRIDE-th sample keeps the local
-        // sums as small as the mean of all would (its error is far below the spread of a block's
-        // samples) and reads an eighth of the record's cache lines
-        let offset =
-            super::compensated::sum(local.iter().step_by(OFFSET_STRIDE).map(|v| v - first))
-                / m.div_ceil(OFFSET_STRIDE) as f64;
-        let y = |v: f64| (v - first) - offset;
-        // an exclusive scan: L(b·BLOCK + j) sums the block's samples before j, so each slot takes the
-        // running sum before its own sample is added; the chain runs on over the block's last sample
-        // to the block total, from which the checkpoints are built, so that C(b + 1) − C(b) is exactly
-        // the chain the local sums of block b come from. Two blocks per loop keep two dependency
-        // chains in flight.
-        let totals: Vec<[f64; 2]> = local
-            .par_chunks_mut(2 * BLOCK)
-            .map(|pair| {
-                let (x1, x2) = pair.split_at_mut(BLOCK.min(pair.len()));
-                let (head, tail) = x1.split_at_mut(x2.len());
-                let (mut a, mut b) = (0.0, 0.0);
-                for (v1, v2) in head.iter_mut().zip(x2.iter_mut()) {
-                    let (y1, y2) = (y(*v1), y(*v2));
-                    *v1 = a;
-                    *v2 = b;
-                    a += y1;
-                    b += y2;
-                }
-                for v in tail {
-                    let y1 = y(*v);
-                    *v = a;
-                    a += y1;
-                }
-                [a, b]
-            })
-            .collect();
         let blocks = m.div_ceil(BLOCK);
-        let totals: Vec<f64> = totals.into_iter().flatten().take(blocks).collect();
+        let totals: Vec<f64> = totals.iter().flatten().copied().take(blocks).collect();
         let mut checkpoints = Vec::with_capacity(blocks + 1);
         let mut acc = CompensatedSum::default();
         checkpoints.push((0.0, 0.0));
@@ -437,6 +418,51 @@ impl BlockSums {
         }
         total
     }
+}
+
+/// The first sample and the mean of the differences to it at every OFFSET_STRIDE-th sample: any
+/// constant centres the record; this one keeps the local sums as small as the mean of all would (its
+/// error is far below the spread of a block's samples) and reads an eighth of the record's cache
+/// lines.
+fn centring<T: Sample>(rate: &[T]) -> (f64, f64) {
+    let first = rate[0].to_f64();
+    let offset = super::compensated::sum(
+        rate.iter()
+            .step_by(OFFSET_STRIDE)
+            .map(|v| v.to_f64() - first),
+    ) / rate.len().div_ceil(OFFSET_STRIDE) as f64;
+    (first, offset)
+}
+
+/// An exclusive scan per block: slot b·BLOCK + j takes the sum of the block's centred samples before
+/// j, where `sample(i, slot)` gives the centred sample i (from the slot's old value or elsewhere).
+/// Each block's chain runs on over its last sample to the block total, returned per pair of blocks.
+/// Two blocks per loop keep two dependency chains in flight.
+fn scan(local: &mut [f64], sample: impl Fn(usize, f64) -> f64 + Sync) -> Vec<[f64; 2]> {
+    local
+        .par_chunks_mut(2 * BLOCK)
+        .enumerate()
+        .map(|(pair, chunk)| {
+            let start = 2 * pair * BLOCK;
+            let (x1, x2) = chunk.split_at_mut(BLOCK.min(chunk.len()));
+            let common = x2.len();
+            let (head, tail) = x1.split_at_mut(common);
+            let (mut a, mut b) = (0.0, 0.0);
+            for (j, (v1, v2)) in head.iter_mut().zip(x2.iter_mut()).enumerate() {
+                let (y1, y2) = (sample(start + j, *v1), sample(start + BLOCK + j, *v2));
+                *v1 = a;
+                *v2 = b;
+                a += y1;
+                b += y2;
+            }
+            for (j, v) in tail.iter_mut().enumerate() {
+                let y1 = sample(start + common + j, *v);
+                *v = a;
+                a += y1;
+            }
+            [a, b]
+        })
+        .collect()
 }
 
 /// The longest chain of cluster sizes one pass sums together.
@@ -657,11 +683,12 @@ mod avx {
     }
 }
 
-/// An empty vector with room for `len` f64 that the kernel may back with 2 MiB pages: its pages are
-/// not touched before the advice, so the first writes fault once per 2 MiB instead of once per 4 KiB
-/// (for 10^7 samples, 40 faults instead of 20 000, which cost more than a fifth of the run otherwise).
+/// A zeroed buffer of `len` f64 that the kernel may back with 2 MiB pages: a zeroed f64 vector comes
+/// from a zeroed allocation, so no page is touched before the advice, and the first writes fault
+/// once per 2 MiB instead of once per 4 KiB (for 10^7 samples, 40 faults instead of 20 000, which
+/// cost more than a fifth of the run otherwise).
 fn huge_page_buffer(len: usize) -> Vec<f64> {
-    let buffer: Vec<f64> = Vec::with_capacity(len);
+    let buffer = vec![0.0; len];
     #[cfg(target_os = "linux")]
     {
         const PAGE: usize = 4096;
