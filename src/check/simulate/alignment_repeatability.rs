@@ -217,15 +217,8 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
 mod tests {
     use super::*;
 
-    const MAXIMUM_SPREAD: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-  input_axis_alignment:
+    const MAXIMUM_SPREAD: &str = bench_fixture!(
+        "  input_axis_alignment:
     misalignment:
       limit: 1000 urad
     repeatability:
@@ -244,7 +237,8 @@ tests:
       revolutions: 2
 project:
   latitude: 45 deg
-";
+"
+    );
 
     #[test]
     fn a_maximum_spread_device_has_the_expected_range_of_its_runs() {

@@ -124,15 +124,8 @@ mod tests {
     use crate::quantity::EARTH_RATE;
 
     /// No noise, no misalignment: a bias, εK0 and the asymmetry on a symmetric table.
-    const QUIET: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-    errors:
+    const QUIET: &str = bench_fixture!(
+        "    errors:
       asymmetry:
         limit: 300 ppm
   drift_rate:
@@ -151,7 +144,8 @@ tests:
         - {input_rate: 100 deg/s, direction: negative, revolutions: 10, measurements: 3}
 project:
   latitude: 45 deg
-";
+"
+    );
 
     #[test]
     fn the_noise_free_device_reports_its_asymmetry() {

@@ -312,15 +312,8 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
 mod tests {
     use super::*;
 
-    const RUN: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-  drift_rate:
+    const RUN: &str = bench_fixture!(
+        "  drift_rate:
     bias:
       limit: 1 deg/h
       sign: plus-minus
@@ -336,17 +329,11 @@ tests:
       sample_interval: 0.1 s
 project:
   latitude: 30 deg
-";
+"
+    );
 
-    const NOISY: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-  drift_rate:
+    const NOISY: &str = bench_fixture!(
+        "  drift_rate:
     bias:
       limit: 1 deg/h
     random:
@@ -369,7 +356,8 @@ tests:
       sample_interval: 0.1 s
 project:
   latitude: 45 deg
-";
+"
+    );
 
     #[test]
     fn the_thinned_run_has_the_spread_of_the_stated_one() {

@@ -378,15 +378,8 @@ mod tests {
     use super::*;
 
     /// A noise-free gyro on a 1 h stabilization and a 50 min ramp from 25 to 75 °C at 1 °C/min.
-    const EXACT: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-  drift_rate:
+    const EXACT: &str = bench_fixture!(
+        "  drift_rate:
     environmental:
       temperature_ramp:
         limit: 100 (deg/h)/(degC/s)
@@ -407,7 +400,8 @@ tests:
       sample_interval: 1 s
 project:
   latitude: 45 deg
-";
+"
+    );
 
     fn bench_of(text: &str) -> (Spec, f64) {
         let spec = crate::spec::load("t.yaml", text.as_bytes(), Default::default())

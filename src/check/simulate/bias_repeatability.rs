@@ -207,15 +207,8 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
 mod tests {
     use super::*;
 
-    const PEAK_TO_PEAK: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-  drift_rate:
+    const PEAK_TO_PEAK: &str = bench_fixture!(
+        "  drift_rate:
     bias:
       limit: 10 deg/h
       repeatability:
@@ -235,7 +228,8 @@ tests:
       sample_interval: 1 s
 project:
   latitude: 45 deg
-";
+"
+    );
 
     #[test]
     fn a_peak_to_peak_device_has_its_expected_range() {

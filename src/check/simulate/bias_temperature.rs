@@ -165,15 +165,8 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
 mod tests {
     use super::*;
 
-    const EXACT: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-  drift_rate:
+    const EXACT: &str = bench_fixture!(
+        "  drift_rate:
     bias:
       limit: 10 deg/h
     environmental:
@@ -197,7 +190,8 @@ tests:
       sample_interval: 1 s
 project:
   latitude: 45 deg
-";
+"
+    );
 
     #[test]
     fn the_noise_free_device_reports_its_temperature_sensitivity() {

@@ -14,6 +14,19 @@
 //! (requirement, fraction, trial) has its own streams. Trials run in parallel with rayon and only
 //! their count of passes is kept, which is the same for any number of threads.
 
+/// A unit-test document of the benches: the force-rebalance digital gyro with a 0.001 (deg/s)/LSB
+/// scale factor that every family's fixtures start from, then `rest` (more of `requirements:`, then
+/// `tests:`).
+#[cfg(test)]
+macro_rules! bench_fixture {
+    ($rest:literal) => {
+        concat!(
+            "\ngyro:\n  mode: force-rebalance\n  output: digital\nrequirements:\n  scale_factor:\n    ranges:\n      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm\n",
+            $rest
+        )
+    };
+}
+
 mod alignment;
 mod alignment_repeatability;
 mod asymmetry;
@@ -457,15 +470,8 @@ pub fn check(path: &str, bytes: &[u8], options: Options, settings: Settings) -> 
 /// A document without random drift limits: its simulated devices are noise free, so every trial
 /// gives the procedure's systematic result.
 #[cfg(test)]
-pub(super) const NOISE_FREE: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-    errors:
+pub(super) const NOISE_FREE: &str = bench_fixture!(
+    "    errors:
       linearity:
         of_full_scale: 300 ppm
   input_axis_alignment:
@@ -492,4 +498,5 @@ tests:
       revolutions: 10
 project:
   latitude: 45 deg
-";
+"
+);

@@ -485,15 +485,8 @@ mod tests {
 
     /// A noise-free device with εK0, asymmetry and bias at their limits, exact set points (no
     /// tolerance) at the ends of the 5.3.2.2.1 range, and tilts of 0, 90 and 180 deg.
-    const NOISE_FREE: &str = "
-gyro:
-  mode: force-rebalance
-  output: digital
-requirements:
-  scale_factor:
-    ranges:
-      - nominal: 0.001 (deg/s)/LSB ± 1000 ppm
-    errors:
+    const NOISE_FREE: &str = bench_fixture!(
+        "    errors:
       asymmetry:
         limit: 1000 ppm
     sensitivities:
@@ -526,7 +519,8 @@ tests:
         - {input_rate: 300 deg/s, direction: negative, revolutions: 30, measurements: 3}
 project:
   latitude: 45 deg
-";
+"
+    );
 
     fn load(text: &str) -> Spec {
         crate::spec::load("t.yaml", text.as_bytes(), Default::default())
