@@ -36,5 +36,6 @@ mod simulate_bench_bias;
 mod simulate_bench_ramp;
 mod simulate_bench_rate_limits;
 mod simulate_bench_sensitivity;
+mod simulate_support;
 mod spec_check;
 mod testability;

@@ -5,22 +5,16 @@
 //! or never true for this code.
 
 use cvgspec::check::simulate::{self, FRACTIONS, Settings, SimulationResult};
-use cvgspec::spec::{self, Limits, Spec};
+use cvgspec::spec::{self, Limits};
 use serde_json::Value;
 
 use super::common::{cvgspec, examples, rel, root};
+use super::simulate_support::{load, simulated_findings};
 
 const SHORT: &str = "tests/integration/fixtures/simulate/drift-too-short.yaml";
 const GOOD: &str = "tests/integration/fixtures/simulate/well-designed.yaml";
 const SF_SHORT: &str = "tests/integration/fixtures/simulate/scale-factor-unresolved.yaml";
 const SF_GOOD: &str = "tests/integration/fixtures/simulate/scale-factor-resolved.yaml";
-
-fn load(path: &str) -> Spec {
-    let bytes = std::fs::read(root().join(path)).unwrap();
-    spec::load(path, &bytes, Limits::default())
-        .spec
-        .expect("the fixture binds")
-}
 
 fn json(args: &[&str]) -> Value {
     let run = cvgspec(args);
@@ -34,15 +28,6 @@ fn deterministic(r: &[SimulationResult]) -> Vec<SimulationResult> {
             seconds: 0.0,
             ..r.clone()
         })
-        .collect()
-}
-
-fn simulated_findings(file: &Value) -> Vec<&Value> {
-    file["diagnostics"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|d| d["code"] == simulate::CODE)
         .collect()
 }
 

@@ -5,31 +5,14 @@
 //! are derived from the fixtures' numbers (stated at each).
 
 use cvgspec::check::simulate::{self, Settings, SimulationResult};
-use cvgspec::spec::{self, Limits, Spec};
 use serde_json::Value;
 
-use super::common::{cvgspec, root};
+use super::common::cvgspec;
+use super::simulate_support::{parse as load_text, result, text};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/alignment-repeatability-resolved.yaml";
 const UNRESOLVED: &str =
     "tests/integration/fixtures/simulate/alignment-repeatability-unresolved.yaml";
-
-fn load_text(path: &str, text: &str) -> Spec {
-    spec::load(path, text.as_bytes(), Limits::default())
-        .spec
-        .expect("the document binds")
-}
-
-fn text(path: &str) -> String {
-    std::fs::read_to_string(root().join(path)).unwrap()
-}
-
-fn repeatability(results: &[SimulationResult]) -> &SimulationResult {
-    results
-        .iter()
-        .find(|r| r.requirement == "5.3.4.2")
-        .unwrap_or_else(|| panic!("5.3.4.2 in {results:?}"))
-}
 
 /// P(χ²ν ≤ x) for an even ν: 1 − e^(−x/2) Σ_{k < ν/2} (x/2)^k / k! (the Poisson sum).
 fn chi_square_even(nu: u32, x: f64) -> f64 {
@@ -128,7 +111,7 @@ fn fifty_repetitions_resolve_the_limit() {
         "{:?}",
         report.not_simulated
     );
-    let r = repeatability(&report.results);
+    let r = result(&report.results, "5.3.4.2");
     assert!(r.model.contains("51 runs"), "{}", r.model);
     // 51 runs: each angle's s²·50/σ² is χ²₅₀; the 5.8 urad (1σ) tilt and the 4.4 urad white rate
     // noise add (5.8² + 4.4²)/80² = 0.8 % to σ² at 0.8 × the limit. At 0.8, P(χ²₅₀ ≤ 78.1) = 0.993
@@ -158,7 +141,7 @@ fn the_pass_probabilities_are_those_of_the_sample_deviations() {
             ..Settings::default()
         },
     );
-    let r = repeatability(&report.results);
+    let r = result(&report.results, "5.3.4.2");
     assert!(r.model.contains("no mounting error"), "{}", r.model);
     for (f, p) in r.fractions.iter().zip(&r.pass_probability) {
         let q = chi_square_even(10, 10.0 * (1.001 / f).powi(2)).powi(2);
@@ -233,7 +216,7 @@ fn the_repeatability_bench_is_the_same_on_any_number_of_threads() {
             .install(|| simulate::bench(&spec, settings));
         SimulationResult {
             seconds: 0.0,
-            ..repeatability(&report.results).clone()
+            ..result(&report.results, "5.3.4.2").clone()
         }
     };
     assert_eq!(with(1), with(2));

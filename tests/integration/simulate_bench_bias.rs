@@ -6,23 +6,13 @@
 //! from what the bench measures.
 
 use cvgspec::check::simulate::{self, Settings, SimulationResult};
-use cvgspec::spec::{self, Limits, Spec};
 use serde_json::Value;
 
 use super::common::{cvgspec, root};
+use super::simulate_support::{load, parse as load_text};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/bias-resolved.yaml";
 const UNRESOLVED: &str = "tests/integration/fixtures/simulate/bias-unresolved.yaml";
-
-fn load_text(path: &str, text: &str) -> Spec {
-    spec::load(path, text.as_bytes(), Limits::default())
-        .spec
-        .expect("the document binds")
-}
-
-fn load(path: &str) -> Spec {
-    load_text(path, &std::fs::read_to_string(root().join(path)).unwrap())
-}
 
 fn settings() -> Settings {
     Settings {

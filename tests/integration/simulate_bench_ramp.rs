@@ -5,31 +5,14 @@
 //! are derived from the fixtures' numbers (stated at each).
 
 use cvgspec::check::simulate::{self, Settings, SimulationResult};
-use cvgspec::spec::{self, Limits, Spec};
 use serde_json::Value;
 
-use super::common::{cvgspec, root};
+use super::common::cvgspec;
+use super::simulate_support::{parse as load_text, result, text as fixture};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/ramp-resolved.yaml";
 const WITH_DT: &str = "tests/integration/fixtures/simulate/ramp-with-dt.yaml";
 const CLAUSES: [&str; 3] = ["5.3.3.1.2.d", "12.11.3.3.2", "12.11.4.3.2"];
-
-fn load_text(path: &str, text: &str) -> Spec {
-    spec::load(path, text.as_bytes(), Limits::default())
-        .spec
-        .expect("the document binds")
-}
-
-fn fixture(path: &str) -> String {
-    std::fs::read_to_string(root().join(path)).unwrap()
-}
-
-fn ramp(results: &[SimulationResult]) -> &SimulationResult {
-    results
-        .iter()
-        .find(|r| r.requirement == "5.3.3.1.2.d")
-        .unwrap_or_else(|| panic!("5.3.3.1.2.d in {results:?}"))
-}
 
 fn json(path: &str, trials: &str) -> (i32, Value) {
     let run = cvgspec(&[
@@ -225,7 +208,7 @@ fn the_ramp_pass_probabilities_are_those_of_the_window_means() {
             ..Settings::default()
         },
     );
-    let r = ramp(&report.results);
+    let r = result(&report.results, "5.3.3.1.2.d");
     let l = 100.0 / 60.0;
     let (sw, s0) = (0.06 / (300.0f64 / 3600.0).sqrt(), 0.06 / 0.5f64.sqrt());
     // Simpson's rule over ±8 σ₀ in 2000 steps: the integrand is smooth on the scale of σ₀/250.
@@ -285,7 +268,10 @@ fn the_ramp_bench_is_reproducible() {
         seconds: 0.0,
         ..r.clone()
     };
-    assert_eq!(zero(ramp(&one.results)), zero(ramp(&two.results)));
+    assert_eq!(
+        zero(result(&one.results, "5.3.3.1.2.d")),
+        zero(result(&two.results, "5.3.3.1.2.d"))
+    );
     assert_eq!(one.diagnostics, two.diagnostics);
 }
 
@@ -359,7 +345,7 @@ fn the_examples_ramp_limits_are_charged_their_dt_times_the_swing() {
                 ..Settings::default()
             },
         );
-        let r = ramp(&report.results);
+        let r = result(&report.results, "5.3.3.1.2.d");
         assert_eq!(r.pass_probability, [0.0; 4], "{path}: {r:?}");
         assert!(r.resolution_factor.is_none(), "{path}");
         let d = report

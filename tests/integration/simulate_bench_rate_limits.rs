@@ -13,21 +13,12 @@ use cvgspec::spec::{self, Limits};
 use serde_json::Value;
 
 use super::common::{cvgspec, root};
+use super::simulate_support::edit;
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/rate-limits-resolved.yaml";
 
 fn text() -> String {
     std::fs::read_to_string(root().join(RESOLVED)).unwrap()
-}
-
-/// `text` with each `(from, to)` replaced, each `from` present exactly once.
-fn edit(text: &str, edits: &[(&str, &str)]) -> String {
-    let mut out = text.to_owned();
-    for (from, to) in edits {
-        assert_eq!(out.matches(from).count(), 1, "{from}");
-        out = out.replace(from, to);
-    }
-    out
 }
 
 fn bench(text: &str) -> BenchReport {

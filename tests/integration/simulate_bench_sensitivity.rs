@@ -6,43 +6,13 @@
 //! probabilities the verdicts rest on are stated with their distance from the 95 % / 5 % thresholds.
 
 use cvgspec::check::simulate::{self, BenchReport, Settings, SimulationResult};
-use cvgspec::spec::{self, Limits, Spec};
 use serde_json::Value;
 
-use super::common::{cvgspec, root};
+use super::common::cvgspec;
+use super::simulate_support::{bench, edit, parse, text};
 
 const UNRESOLVED: &str = "tests/integration/fixtures/simulate/sensitivity-unresolved.yaml";
 const RESOLVED: &str = "tests/integration/fixtures/simulate/sensitivity-resolved.yaml";
-
-fn text(path: &str) -> String {
-    std::fs::read_to_string(root().join(path)).unwrap()
-}
-
-fn parse(name: &str, text: &str) -> Spec {
-    spec::load(name, text.as_bytes(), Limits::default())
-        .spec
-        .expect("the fixture binds")
-}
-
-/// `text` with each `(from, to)` replaced, each `from` present exactly once.
-fn edit(text: &str, edits: &[(&str, &str)]) -> String {
-    let mut out = text.to_owned();
-    for (from, to) in edits {
-        assert_eq!(out.matches(from).count(), 1, "{from}");
-        out = out.replace(from, to);
-    }
-    out
-}
-
-fn bench(spec: &Spec, trials: u32) -> BenchReport {
-    simulate::bench(
-        spec,
-        Settings {
-            trials,
-            ..Settings::default()
-        },
-    )
-}
 
 fn result<'a>(report: &'a BenchReport, requirement: &str) -> &'a SimulationResult {
     report
