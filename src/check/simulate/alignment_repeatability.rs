@@ -37,14 +37,14 @@ use std::sync::Arc;
 use rand_distr::{Distribution, StandardNormal, StandardUniform};
 
 use super::alignment::{AlignmentRun, SAMPLES_PER_REVOLUTION, measure};
-use super::bias_repeatability::{MAX_REPETITIONS, Repeatability, expected_range};
+use super::bias_repeatability::{Repeatability, Stated, expected_range, stated_repetitions};
 use super::{Bench, BenchError, Candidate, MAX_TRIAL_SAMPLES, Trial, not_simulated, scene_id};
-use crate::check::consistency::read::{count, quantity, values};
+use crate::check::consistency::read::quantity;
 use crate::model::Coefficients;
 use crate::quantity::format_sig;
 use crate::sim::Simulation;
 use crate::sim::rng::{Stream, generator};
-use crate::spec::{BlankValue, Spec};
+use crate::spec::Spec;
 
 const REQUIREMENT: &str = "5.3.4.2";
 const PROCEDURE: &str = "12.12.4.2";
@@ -119,25 +119,19 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         return Vec::new();
     };
     let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
-    let stated = values(spec, REQUIREMENT, "statistic").find_map(|f| match &f.value {
-        BlankValue::Statistic(s) => Some(*s),
-        _ => None,
-    });
-    let Some(statistic) = stated.and_then(Repeatability::of) else {
-        return not(match stated {
-            None => "5.3.4.2 states no statistic (maximum spread or 1σ)".to_owned(),
-            Some(s) => format!("a repeatability stated as {s} is not a spread of runs"),
-        });
-    };
-    let repetitions = count(spec, "12.12.3.2", "number of repetitions");
-    let n = match repetitions {
-        None => return not("12.12.3.2 states no number of repetitions".to_owned()),
-        Some((_, n)) if n.fract() == 0.0 && (1.0..=MAX_REPETITIONS).contains(&n) => n as u32,
-        Some((_, n)) => {
-            return not(format!(
-                "{n} repetitions: 12.12.4.2 needs a whole number from 1 to {MAX_REPETITIONS} on the bench"
-            ));
-        }
+    let (statistic, n, repetitions) = match stated_repetitions(
+        spec,
+        Stated {
+            requirement: REQUIREMENT,
+            statistic: "statistic",
+            kinds: "maximum spread or 1σ",
+            setup: "12.12.3.2",
+            results: "12.12.4.2",
+            minimum: 1,
+        },
+    ) {
+        Ok(stated) => stated,
+        Err(reason) => return not(reason),
     };
     let runs = n + 1;
     let run = match AlignmentRun::from_spec(spec) {
@@ -186,9 +180,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     if let Some((f, _)) = mounting {
         related.push((f, "IRA perpendicularity to the table axis"));
     }
-    if let Some((f, _)) = repetitions {
-        related.push((f, "number of repetitions"));
-    }
+    related.push((repetitions, "number of repetitions"));
     let run = Arc::new(run);
     vec![Ok(Bench {
         requirement: REQUIREMENT,

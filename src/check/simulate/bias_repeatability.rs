@@ -24,13 +24,60 @@ use crate::analysis::sensitivity::spread;
 use crate::check::consistency::read::{count, quantity, values};
 use crate::model::Coefficients;
 use crate::quantity::Statistic;
-use crate::spec::{BlankValue, Spec};
+use crate::spec::{BlankValue, Filled, Spec};
 
 const REQUIREMENT: &str = "5.3.3.1.1";
 const PROCEDURE: &str = "12.11.4.2";
 const FAMILY: u64 = 10;
 /// Most repetitions the bench runs per trial.
 pub const MAX_REPETITIONS: f64 = 1000.0;
+
+/// Where a repeatability bench finds its statistic and its number of repetitions.
+pub(super) struct Stated<'a> {
+    /// The requirement clause and the name of its statistic blank.
+    pub requirement: &'a str,
+    pub statistic: &'a str,
+    /// The statistics the requirement offers, for the reason when none is stated.
+    pub kinds: &'a str,
+    /// The setup clause that states the repetitions, and the results clause that reduces them.
+    pub setup: &'a str,
+    pub results: &'a str,
+    /// The fewest repetitions the reduction can use.
+    pub minimum: u32,
+}
+
+/// The stated repeatability statistic and number of repetitions (with its filled blank), or why the
+/// bench cannot run.
+pub(super) fn stated_repetitions<'s>(
+    spec: &'s Spec,
+    at: Stated<'s>,
+) -> Result<(Repeatability, u32, &'s Filled), String> {
+    let stated = values(spec, at.requirement, at.statistic).find_map(|f| match &f.value {
+        BlankValue::Statistic(s) => Some(*s),
+        _ => None,
+    });
+    let Some(statistic) = stated.and_then(Repeatability::of) else {
+        return Err(match stated {
+            None => format!(
+                "{} states no {} ({})",
+                at.requirement, at.statistic, at.kinds
+            ),
+            Some(s) => format!("a repeatability stated as {s} is not a spread of runs"),
+        });
+    };
+    match count(spec, at.setup, "number of repetitions") {
+        None => Err(format!("{} states no number of repetitions", at.setup)),
+        Some((f, n))
+            if n.fract() == 0.0 && (f64::from(at.minimum)..=MAX_REPETITIONS).contains(&n) =>
+        {
+            Ok((statistic, n as u32, f))
+        }
+        Some((_, n)) => Err(format!(
+            "{n} repetitions: {} needs a whole number from {} to {MAX_REPETITIONS} on the bench",
+            at.results, at.minimum
+        )),
+    }
+}
 
 /// The expected range of `n` independent standard normal deviates, d2(n) = ∫ [1 − Φ(x)ⁿ −
 /// (1 − Φ(x))ⁿ] dx (Tippett, Biometrika 17, 1925; the d2 constant of control-chart tables), by
@@ -133,26 +180,19 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         return Vec::new();
     }
     let not = |reason: String| not_simulated(REQUIREMENT, PROCEDURE, reason);
-    let stated =
-        values(spec, REQUIREMENT, "repeatability statistic").find_map(|f| match &f.value {
-            BlankValue::Statistic(s) => Some(*s),
-            _ => None,
-        });
-    let Some(statistic) = stated.and_then(Repeatability::of) else {
-        return not(match stated {
-            None => "5.3.3.1.1 states no repeatability statistic (peak-to-peak or 1σ)".to_owned(),
-            Some(s) => format!("a repeatability stated as {s} is not a spread of runs"),
-        });
-    };
-    let repetitions = count(spec, "12.11.3.2", "number of repetitions");
-    let n = match repetitions {
-        None => return not("12.11.3.2 states no number of repetitions".to_owned()),
-        Some((_, n)) if n.fract() == 0.0 && (2.0..=MAX_REPETITIONS).contains(&n) => n as u32,
-        Some((_, n)) => {
-            return not(format!(
-                "{n} repetitions: 12.11.4.2 needs a whole number from 2 to {MAX_REPETITIONS} on the bench"
-            ));
-        }
+    let (statistic, n, repetitions) = match stated_repetitions(
+        spec,
+        Stated {
+            requirement: REQUIREMENT,
+            statistic: "repeatability statistic",
+            kinds: "peak-to-peak or 1σ",
+            setup: "12.11.3.2",
+            results: "12.11.4.2",
+            minimum: 2,
+        },
+    ) {
+        Ok(stated) => stated,
+        Err(reason) => return not(reason),
     };
     let run = match StaticRun::from_spec(spec) {
         Ok(run) => Arc::new(run),
@@ -178,9 +218,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
         run.model
     );
     let mut related = StaticRun::related(spec);
-    if let Some((f, _)) = repetitions {
-        related.push((f, "number of repetitions"));
-    }
+    related.push((repetitions, "number of repetitions"));
     vec![Ok(Bench {
         requirement: REQUIREMENT,
         procedure: PROCEDURE,
