@@ -5,10 +5,10 @@
 //! are derived from the fixtures' numbers (stated at each).
 
 use cvgspec::check::simulate::{self, Settings, SimulationResult};
-use serde_json::Value;
 
-use super::common::cvgspec;
-use super::simulate_support::{parse as load_text, result, text};
+use super::simulate_support::{
+    parse as load_text, result, simulate_json, simulated_findings, text,
+};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/alignment-repeatability-resolved.yaml";
 const UNRESOLVED: &str =
@@ -28,24 +28,10 @@ fn chi_square_even(nu: u32, x: f64) -> f64 {
 
 #[test]
 fn a_single_repetition_cannot_resolve_a_one_sigma_limit() {
-    let run = cvgspec(&[
-        "check",
-        "--simulate",
-        "--trials",
-        "400",
-        "--format",
-        "json",
-        UNRESOLVED,
-    ]);
-    assert_eq!(run.code, 1, "{}", run.stderr);
-    let out: Value = serde_json::from_str(&run.stdout).unwrap();
-    let file = &out["files"][0];
-    let found: Vec<&Value> = file["diagnostics"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|d| d["code"] == simulate::CODE)
-        .collect();
+    let (code, file) = simulate_json(UNRESOLVED, "400");
+    assert_eq!(code, 1, "{file}");
+    let file = &file;
+    let found = simulated_findings(file);
     assert_eq!(found.len(), 1, "{found:?}");
     let d = found[0];
     assert_eq!(d["severity"], "error");

@@ -6,10 +6,9 @@
 //! from what the bench measures.
 
 use cvgspec::check::simulate::{self, Settings, SimulationResult};
-use serde_json::Value;
 
 use super::common::{cvgspec, root};
-use super::simulate_support::{load, parse as load_text};
+use super::simulate_support::{load, parse as load_text, simulate_json, simulated_findings};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/bias-resolved.yaml";
 const UNRESOLVED: &str = "tests/integration/fixtures/simulate/bias-unresolved.yaml";
@@ -30,24 +29,10 @@ fn find<'a>(results: &'a [SimulationResult], symbol: &str) -> &'a SimulationResu
 
 #[test]
 fn each_unresolvable_requirement_is_an_error_with_its_clauses() {
-    let run = cvgspec(&[
-        "check",
-        "--simulate",
-        "--trials",
-        "100",
-        "--format",
-        "json",
-        UNRESOLVED,
-    ]);
-    assert_eq!(run.code, 1, "{}", run.stderr);
-    let out: Value = serde_json::from_str(&run.stdout).unwrap();
-    let file = &out["files"][0];
-    let found: Vec<&Value> = file["diagnostics"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|d| d["code"] == simulate::CODE)
-        .collect();
+    let (code, file) = simulate_json(UNRESOLVED, "100");
+    assert_eq!(code, 1, "{file}");
+    let file = &file;
+    let found = simulated_findings(file);
     let expected: [(u64, [&str; 3], &[&str]); 3] = [
         (
             16,

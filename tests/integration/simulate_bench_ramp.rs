@@ -7,27 +7,11 @@
 use cvgspec::check::simulate::{self, Settings, SimulationResult};
 use serde_json::Value;
 
-use super::common::cvgspec;
-use super::simulate_support::{parse as load_text, result, text as fixture};
+use super::simulate_support::{parse as load_text, result, simulate_json as json, text as fixture};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/ramp-resolved.yaml";
 const WITH_DT: &str = "tests/integration/fixtures/simulate/ramp-with-dt.yaml";
 const CLAUSES: [&str; 3] = ["5.3.3.1.2.d", "12.11.3.3.2", "12.11.4.3.2"];
-
-fn json(path: &str, trials: &str) -> (i32, Value) {
-    let run = cvgspec(&[
-        "check",
-        "--simulate",
-        "--trials",
-        trials,
-        "--format",
-        "json",
-        path,
-    ]);
-    let out: Value =
-        serde_json::from_str(&run.stdout).unwrap_or_else(|e| panic!("{e}: {}", run.stderr));
-    (run.code, out["files"][0].clone())
-}
 
 fn ramp_findings(file: &Value) -> Vec<&Value> {
     file["diagnostics"]

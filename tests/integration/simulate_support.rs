@@ -5,7 +5,7 @@ use cvgspec::check::simulate::{self, BenchReport, Settings, SimulationResult};
 use cvgspec::spec::{self, Limits, Spec};
 use serde_json::Value;
 
-use super::common::root;
+use super::common::{cvgspec, root};
 
 /// A file of the repository, relative to its root, as text.
 pub fn text(path: &str) -> String {
@@ -61,4 +61,20 @@ pub fn simulated_findings(file: &Value) -> Vec<&Value> {
         .iter()
         .filter(|d| d["code"] == simulate::CODE)
         .collect()
+}
+
+/// `cvgspec check --simulate --trials N --format json PATH`: the exit code and the file's report.
+pub fn simulate_json(path: &str, trials: &str) -> (i32, Value) {
+    let run = cvgspec(&[
+        "check",
+        "--simulate",
+        "--trials",
+        trials,
+        "--format",
+        "json",
+        path,
+    ]);
+    let out: Value =
+        serde_json::from_str(&run.stdout).unwrap_or_else(|e| panic!("{e}: {}", run.stderr));
+    (run.code, out["files"][0].clone())
 }
