@@ -375,15 +375,24 @@ impl BlockSums {
                 continue;
             }
             let window = |offset: usize| &self.local[s0 + offset..s0 + offset + end];
-            // windows at 0, n, 2n, …, 2^T·n
-            let windows: Vec<&[f64]> = (0..=chain.members.len()).map(|t| window(n << t)).collect();
-            let constants: Vec<(f64, f64)> = (0..chain.members.len())
-                .map(|t| {
-                    let nt = n << t;
+            // windows at 0, n, 2n, …, 2^T·n (the slots past the chain's own are not read)
+            let len = chain.members.len();
+            let windows: [&[f64]; CHAIN + 1] =
+                std::array::from_fn(|t| window(if t <= len { n << t } else { 0 }));
+            let constants: [(f64, f64); CHAIN] = std::array::from_fn(|t| {
+                let nt = n << t;
+                if t < len {
                     self.checkpoint_combination([b, (s0 + nt) / BLOCK, (s0 + 2 * nt) / BLOCK])
-                })
-                .collect();
-            let sums = sum_sq_chain(window(0), &windows, &constants, chain.aligned);
+                } else {
+                    (0.0, 0.0)
+                }
+            });
+            let sums = sum_sq_chain(
+                window(0),
+                &windows[..=len],
+                &constants[..len],
+                chain.aligned,
+            );
             for (&i, s) in chain.members.iter().zip(sums) {
                 out[i] = s;
                 from[i] = end;
@@ -553,11 +562,11 @@ fn finish<const ADD_K: bool>(
     total.value()
 }
 
-/// The sums of [`sum_sq`] for the T = `k.len()` cluster sizes n·2^t of a [`Chain`], from the window
-/// `w0` at 0 and the windows `w` at n, 2n, …, 2^T·n: term t is (w0, w[t], w[t + 1]) with constant
-/// k[t] (added when `add_k`), each term with its own eight accumulators. AVX where the CPU has it,
-/// with the same bits.
-fn sum_sq_chain(w0: &[f64], w: &[&[f64]], k: &[(f64, f64)], add_k: bool) -> Vec<f64> {
+/// The sums of [`sum_sq`] for the T = `k.len()` cluster sizes n·2^t of a [`Chain`], in the first T
+/// slots, from the window `w0` at 0 and the windows `w` at n, 2n, …, 2^T·n: term t is
+/// (w0, w[t], w[t + 1]) with constant k[t] (added when `add_k`), each term with its own eight
+/// accumulators. AVX where the CPU has it, with the same bits.
+fn sum_sq_chain(w0: &[f64], w: &[&[f64]], k: &[(f64, f64)], add_k: bool) -> [f64; CHAIN] {
     match (k.len(), add_k) {
         (1, false) => chain::<1, 2, false>(w0, w, k),
         (1, true) => chain::<1, 2, true>(w0, w, k),
@@ -569,20 +578,30 @@ fn sum_sq_chain(w0: &[f64], w: &[&[f64]], k: &[(f64, f64)], add_k: bool) -> Vec<
     }
 }
 
-/// [`sum_sq_chain`] for T terms over W = T + 1 windows.
+/// [`sum_sq_chain`] for T terms over W = T + 1 windows, in the first T of [`CHAIN`] slots (no heap
+/// allocation: this runs for every chain of every block).
 fn chain<const T: usize, const W: usize, const ADD_K: bool>(
     w0: &[f64],
     w: &[&[f64]],
     k: &[(f64, f64)],
-) -> Vec<f64> {
+) -> [f64; CHAIN] {
     let w: [&[f64]; W] = std::array::from_fn(|i| &w[i][..w0.len()]);
     let k: [(f64, f64); T] = std::array::from_fn(|t| k[t]);
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma") {
-        // SAFETY: the CPU has AVX and FMA (checked just above), the requirements of `avx::chain`.
-        return unsafe { avx::chain::<T, W, ADD_K>(w0, w, k) }.to_vec();
-    }
-    chain_portable::<T, W, ADD_K>(w0, w, k).to_vec()
+    let sums = {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has AVX and FMA (checked just above), the requirements of `avx::chain`.
+            unsafe { avx::chain::<T, W, ADD_K>(w0, w, k) }
+        } else {
+            chain_portable::<T, W, ADD_K>(w0, w, k)
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        chain_portable::<T, W, ADD_K>(w0, w, k)
+    };
+    let mut out = [0.0; CHAIN];
+    out[..T].copy_from_slice(&sums);
+    out
 }
 
 /// The first `whole` values of `w` as chunks of eight.
