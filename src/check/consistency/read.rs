@@ -45,11 +45,16 @@ pub(in crate::check) fn count<'a>(
     clause: &'a str,
     blank: &'a str,
 ) -> Option<(&'a Filled, f64)> {
-    values(spec, clause, blank).find_map(|f| match &f.value {
-        BlankValue::Number(v, _) => Some((f, *v)),
-        BlankValue::Quantity(q) if q.unit.is_one() => Some((f, q.value())),
+    values(spec, clause, blank).find_map(|f| number(&f.value).map(|v| (f, v)))
+}
+
+/// A bare count's value: a number, or a quantity of unit one.
+pub(in crate::check) fn number(value: &BlankValue) -> Option<f64> {
+    match value {
+        BlankValue::Number(v, _) => Some(*v),
+        BlankValue::Quantity(q) if q.unit.is_one() => Some(q.value()),
         _ => None,
-    })
+    }
 }
 
 /// "(5.3.2, line 31)": where a value was stated.

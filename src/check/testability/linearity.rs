@@ -6,11 +6,12 @@
 //! asymmetry limit then shows that linearity error of output with no nonlinearity and no noise.
 //! A warning: 12.9.4.2.1 also allows the error over a limited range or after compensation.
 
+use super::scale_factor::negative;
 use super::{judge, systematic_resolution};
-use crate::check::consistency::read::{cite, locate, ppm, quantity, sibling, values};
+use crate::check::consistency::read::{cite, locate, number, ppm, quantity, sibling, values};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::quantity::Quantity;
-use crate::spec::{BlankValue, Filled, Spec};
+use crate::spec::{Filled, Spec};
 
 /// One measured rate of the table: its filled blank, its signed rate (rad/s) and its weight in the
 /// fit (the number of measurements taken at it).
@@ -32,22 +33,19 @@ fn points(spec: &Spec) -> Vec<Point<'_>> {
             if magnitude == 0.0 {
                 return None;
             }
-            let negative = match spec.text_at(&sibling(&f.path, "direction")) {
-                Some(direction) => direction == "negative",
-                None => q.value() < 0.0,
-            };
-            let weight = match spec
+            let weight = spec
                 .value_at(&sibling(&f.path, "measurements"))
-                .map(|v| &v.value)
-            {
-                Some(BlankValue::Number(v, _)) if *v > 0.0 => *v,
-                Some(BlankValue::Quantity(m)) if m.unit.is_one() && m.value() > 0.0 => m.value(),
-                _ => 1.0,
-            };
+                .and_then(|v| number(&v.value))
+                .filter(|&m| m > 0.0)
+                .unwrap_or(1.0);
             Some(Point {
                 filled: f,
                 quantity: q,
-                rate: if negative { -magnitude } else { magnitude },
+                rate: if negative(spec, f, q) {
+                    -magnitude
+                } else {
+                    magnitude
+                },
                 weight,
             })
         })

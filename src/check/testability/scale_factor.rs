@@ -4,7 +4,7 @@
 
 use super::{judge, systematic_resolution};
 use crate::check::consistency::read::{
-    cite, input_rate_limits, locate, ppm, quantity, range, rounding_si, scale_factor, show,
+    cite, input_rate_limits, locate, number, ppm, quantity, range, rounding_si, scale_factor, show,
     sibling, values,
 };
 use crate::diagnostic::{Diagnostic, Severity};
@@ -13,7 +13,7 @@ use crate::spec::{BlankValue, Filled, Spec};
 
 /// Whether a tabulated 12.9.3.1 rate is in the negative direction: its `direction` choice, or else
 /// its sign.
-fn negative(spec: &Spec, rate: &Filled, q: &Quantity) -> bool {
+pub(super) fn negative(spec: &Spec, rate: &Filled, q: &Quantity) -> bool {
     match spec.text_at(&sibling(&rate.path, "direction")) {
         Some(direction) => direction == "negative",
         None => q.value() < 0.0,
@@ -364,11 +364,7 @@ pub fn measurement_noise(spec: &Spec) -> Vec<Diagnostic> {
         .filter_map(|f| {
             let q = f.value.as_quantity()?;
             let omega = q.si().abs();
-            let revolutions = match &spec.value_at(&sibling(&f.path, "revolutions"))?.value {
-                BlankValue::Number(v, _) => *v,
-                BlankValue::Quantity(r) if r.unit.is_one() => r.value(),
-                _ => return None,
-            };
+            let revolutions = number(&spec.value_at(&sibling(&f.path, "revolutions"))?.value)?;
             (omega > 0.0 && revolutions > 0.0)
                 .then(|| (f, q, revolutions * std::f64::consts::TAU / omega))
         })
