@@ -262,75 +262,42 @@ fn bad_trial_counts_are_usage_errors() {
 /// analytic `testability/drift-record-length` rule also raises.
 #[test]
 fn the_examples_on_the_bench() {
-    // (example, the requirements on the bench, those found unresolvable); only the navigation
-    // example states Q (its HRG's Q dominates below 3Q²/N² ≈ 33 s)
-    let expected: [(&str, &[&str], &[&str]); 3] = [
+    // (example, its drift coefficients on the bench); only the navigation example states Q (its
+    // HRG's Q dominates below 3Q²/N² ≈ 33 s). Every example then has the same other benches, in
+    // this order, and no error.
+    let expected: [(&str, [&str; 3]); 3] = [
         (
             "examples/automotive-open-loop-analog.yaml",
-            &[
-                "5.3.3.2.a",
-                "5.3.3.2.b",
-                "5.3.3.2.c",
-                "5.3.2",
-                "5.3.2.1.1",
-                "5.3.2.1.2",
-                "5.3.2.2.1",
-                "5.3.4.1",
-                "5.3.4.2",
-                "5.3.6.1",
-                "5.3.3.1.1",
-                "5.3.3.1.1",
-                "5.3.3.1.2.b",
-                "5.3.1",
-            ],
-            &[],
+            ["5.3.3.2.a", "5.3.3.2.b", "5.3.3.2.c"],
         ),
         (
             "examples/navigation-hrg-whole-angle.yaml",
-            &[
-                "5.3.3.2.a",
-                "5.3.3.2.b",
-                "5.3.3.2.e",
-                "5.3.2",
-                "5.3.2.1.1",
-                "5.3.2.1.2",
-                "5.3.2.2.1",
-                "5.3.4.1",
-                "5.3.4.2",
-                "5.3.6.1",
-                "5.3.3.1.1",
-                "5.3.3.1.1",
-                "5.3.3.1.2.b",
-                "5.3.1",
-            ],
-            &[],
+            ["5.3.3.2.a", "5.3.3.2.b", "5.3.3.2.e"],
         ),
         (
             "examples/tactical-mems-digital.yaml",
-            &[
-                "5.3.3.2.a",
-                "5.3.3.2.b",
-                "5.3.3.2.c",
-                "5.3.2",
-                "5.3.2.1.1",
-                "5.3.2.1.2",
-                "5.3.2.2.1",
-                "5.3.4.1",
-                "5.3.4.2",
-                "5.3.6.1",
-                "5.3.3.1.1",
-                "5.3.3.1.1",
-                "5.3.3.1.2.b",
-                "5.3.1",
-            ],
-            &[],
+            ["5.3.3.2.a", "5.3.3.2.b", "5.3.3.2.c"],
         ),
+    ];
+    const OTHERS: [&str; 11] = [
+        "5.3.2",
+        "5.3.2.1.1",
+        "5.3.2.1.2",
+        "5.3.2.2.1",
+        "5.3.4.1",
+        "5.3.4.2",
+        "5.3.6.1",
+        "5.3.3.1.1",
+        "5.3.3.1.1",
+        "5.3.3.1.2.b",
+        "5.3.1",
     ];
     assert_eq!(
         examples().iter().map(|p| rel(p)).collect::<Vec<_>>(),
         expected.iter().map(|e| e.0).collect::<Vec<_>>()
     );
-    for (path, benched, errors) in expected {
+    for (path, drift) in expected {
+        let benched: Vec<&str> = drift.iter().chain(&OTHERS).copied().collect();
         let report = simulate::bench(
             &load(path),
             Settings {
@@ -348,7 +315,7 @@ fn the_examples_on_the_bench() {
             .map(String::as_str)
             .collect();
         found.sort_unstable();
-        assert_eq!(found, errors, "{path}");
+        assert_eq!(found, Vec::<&str>::new(), "{path}");
         for r in &report.results {
             if [
                 "5.3.3.2.a",
