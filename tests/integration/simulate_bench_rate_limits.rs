@@ -6,19 +6,34 @@
 //! linearity limit (derived at each assertion), so each assertion is always or never true for this
 //! code.
 
-use cvgspec::check::simulate::{self, BenchReport, FRACTIONS, NotSimulated, Settings};
+use cvgspec::check::simulate::{
+    self, BenchReport, FRACTIONS, NotSimulated, Settings, SimulatedReport,
+};
 use cvgspec::check::{self, Options};
 use cvgspec::diagnostic::Severity;
 use cvgspec::spec::{self, Limits};
 use serde_json::Value;
 
 use super::common::{cvgspec, root};
-use super::simulate_support::edit;
+use super::simulate_support::{edit, result};
 
 const RESOLVED: &str = "tests/integration/fixtures/simulate/rate-limits-resolved.yaml";
 
 fn text() -> String {
     std::fs::read_to_string(root().join(RESOLVED)).unwrap()
+}
+
+/// `check --simulate` of `text` at 50 trials, as the library runs it.
+fn checked(text: &str) -> SimulatedReport {
+    simulate::check(
+        "t.yaml",
+        text.as_bytes(),
+        Options::default(),
+        Settings {
+            trials: 50,
+            ..Settings::default()
+        },
+    )
 }
 
 fn bench(text: &str) -> BenchReport {
@@ -112,20 +127,8 @@ fn a_linearity_limit_looser_than_the_saturation_leaves_the_limits_unresolved() {
         &text(),
         &[("of_full_scale: 300 ppm", "of_full_scale: 40 %")],
     );
-    let report = simulate::check(
-        "t.yaml",
-        text.as_bytes(),
-        Options::default(),
-        Settings {
-            trials: 50,
-            ..Settings::default()
-        },
-    );
-    let r = report
-        .simulation
-        .iter()
-        .find(|r| r.requirement == "5.3.1")
-        .expect("5.3.1 on the bench");
+    let report = checked(&text);
+    let r = result(&report.simulation, "5.3.1");
     assert_eq!(r.pass_probability, [1.0; 4]);
     assert_eq!(r.resolution_factor, None);
     let found: Vec<_> = report
@@ -181,11 +184,7 @@ fn a_tabulation_short_of_the_limits_is_given_the_limit_points() {
         ],
     );
     let report = bench(&text);
-    let r = report
-        .results
-        .iter()
-        .find(|r| r.requirement == "5.3.1")
-        .expect("5.3.1 on the bench");
+    let r = result(&report.results, "5.3.1");
     assert!(
         r.model.contains(
             "12.10.3 adds the limit points 300 deg/s and -300 deg/s the tabulation lacks"
@@ -266,20 +265,8 @@ fn a_tabulation_beyond_the_limits_fails_devices_that_meet_them() {
     let text = text();
     assert_eq!(text.matches("input_rate: 300 deg/s").count(), 2);
     let text = text.replace("input_rate: 300 deg/s", "input_rate: 400 deg/s");
-    let report = simulate::check(
-        "t.yaml",
-        text.as_bytes(),
-        Options::default(),
-        Settings {
-            trials: 50,
-            ..Settings::default()
-        },
-    );
-    let r = report
-        .simulation
-        .iter()
-        .find(|r| r.requirement == "5.3.1")
-        .expect("5.3.1 on the bench");
+    let report = checked(&text);
+    let r = result(&report.simulation, "5.3.1");
     assert!(
         r.model
             .contains("12.10.3 adds the limit points 300 deg/s and -300 deg/s"),
