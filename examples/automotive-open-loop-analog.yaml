@@ -133,6 +133,7 @@ requirements:
       repeatability:
         limit: 0.3 %
         statistic: 1-sigma
+        conditions: power-off of at least 12 h, one temperature cycle over the operating range and a remount on the rate table between periods
       stability:
         limit: 0.2 %
         statistic: maximum-spread
@@ -168,6 +169,7 @@ requirements:
       repeatability:
         limit: 250 deg/h
         statistic: 1-sigma
+        conditions: power-off of at least 12 h and a remount on the test fixture between runs; ten runs over at least five days
     environmental:
       acceleration:
         limit: 100 deg/h
@@ -232,6 +234,7 @@ requirements:
     repeatability:
       limit: 1000 urad
       statistic: maximum-spread
+      conditions: removal from and remounting on the fixture, with a power cycle, between runs
     sensitivities:
       remarks: No alignment sensitivity is specified beyond 5.3.4.1, which holds over -40 degC to 85 degC.
   operating_temperature:

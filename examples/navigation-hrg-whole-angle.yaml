@@ -149,6 +149,7 @@ requirements:
       repeatability:
         limit: 2 ppm
         statistic: 1-sigma
+        conditions: power-off of at least 12 h, one temperature cycle over the operating range and a remount on the rate table between periods
       stability:
         limit: 1 ppm
         statistic: 1-sigma
@@ -186,6 +187,7 @@ requirements:
       repeatability:
         limit: 0.01 deg/h
         statistic: 1-sigma
+        conditions: power-off of at least 12 h and a remount on the test fixture between runs; ten runs over at least five days
     environmental:
       acceleration:
         limit: 0.002 deg/h
@@ -258,6 +260,7 @@ requirements:
       # of 12.12.3.1, which alone scatters the angles by 2.9 urad (1σ) (check --simulate found r > 2)
       limit: 10 urad
       statistic: 1-sigma
+      conditions: removal from and remounting on the fixture, with a power cycle, between runs
     sensitivities:
       remarks: Misalignment change over -40 degC to 71 degC below 5 urad; under 98.1 m/s^2 below 2 urad.
   operating_temperature:

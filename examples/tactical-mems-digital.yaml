@@ -137,6 +137,7 @@ requirements:
       repeatability:
         limit: 300 ppm
         statistic: 1-sigma
+        conditions: power-off of at least 12 h, one temperature cycle over the operating range and a remount on the rate table between periods
       stability:
         limit: 200 ppm
         statistic: 1-sigma
@@ -172,6 +173,7 @@ requirements:
       repeatability:
         limit: 15 deg/h
         statistic: 1-sigma
+        conditions: power-off of at least 12 h and a remount on the test fixture between runs; ten runs over at least five days
     environmental:
       acceleration:
         limit: 2 deg/h
@@ -241,6 +243,7 @@ requirements:
     repeatability:
       limit: 100 urad
       statistic: 1-sigma
+      conditions: removal from and remounting on the fixture, with a power cycle, between runs
     sensitivities:
       remarks: Misalignment change over -40 degC to 85 degC below 200 urad.
   operating_temperature:

@@ -1,83 +1,256 @@
-//! The context of the compliance matrix: the Annex C rows of this document as the trace derived
-//! them, with the value each requirement states.
+//! The compliance matrix as a document: one row per Annex C row the document states and per
+//! writer-added requirement, with the value stated, how it is verified, the tests and procedures,
+//! the classes, its status in the specification, and the supplier's columns left to answer.
+//! "Verified" is not a status here: a specification assigns tests; only a test report verifies.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::OnceLock;
 
 use serde::Serialize;
 
-use super::sections::{self, DocumentInfo};
+use super::model::{self, Block, Document, Inline, Kind, Row, Table};
+use super::sections::Stated;
+use super::specification::{self, class_title};
+use super::{control, typeset};
 use crate::spec::Spec;
 use crate::standard::catalog;
 use crate::trace::{Status, TraceEntry};
 
-/// Everything `compliance-matrix.md.j2` prints.
-#[derive(Debug, Serialize)]
-pub struct Context {
-    /// The document's identification.
-    pub doc: DocumentInfo,
-    /// One row per requirement, in the trace's order.
-    pub rows: Vec<Row>,
+/// How a requirement stands in the specification.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MatrixStatus {
+    /// An included test verifies it once run.
+    TestAssigned,
+    /// Annex C names test methods for it, but the specification includes none.
+    NoTestIncluded,
+    /// Annex C has no test method for it.
+    NoTestMethod,
+    /// The writer marked it not applicable.
+    NotApplicable,
+    /// Its clause is present but states no value and no text.
+    NotStated,
+    /// The writer added it beyond the standard.
+    WriterAdded,
 }
 
-/// One requirement of the matrix.
-#[derive(Clone, Debug, Serialize)]
-pub struct Row {
+impl MatrixStatus {
+    /// The words printed.
+    pub fn words(self) -> &'static str {
+        match self {
+            MatrixStatus::TestAssigned => "test assigned",
+            MatrixStatus::NoTestIncluded => "no test included",
+            MatrixStatus::NoTestMethod => "no test method",
+            MatrixStatus::NotApplicable => "not applicable",
+            MatrixStatus::NotStated => "not stated",
+            MatrixStatus::WriterAdded => "writer-added",
+        }
+    }
+}
+
+/// One row of the matrix, as the document and the CSV print it.
+#[derive(Clone, Debug)]
+pub struct MatrixRow {
     /// The requirement's clause (or the writer's id).
     pub requirement: String,
     /// Its title.
     pub title: String,
-    /// The values the document states for it (and its subclauses), as written.
+    /// The values stated for it, typeset.
     pub stated: Vec<String>,
-    /// The 6.6 test methods (or writer-added tests) that verify it.
+    /// How it is verified: test, inspection (or empty where nothing verifies it).
+    pub verification: &'static str,
+    /// The tests that verify it.
     pub tests: Vec<String>,
     /// Their clause-12 procedures.
     pub procedures: Vec<String>,
-    /// The test classes they run in.
+    /// The classes they run in.
     pub classes: Vec<String>,
-    /// The trace status, kebab-case as in `check --format json`.
-    pub status: Status,
-    /// The status in words.
-    pub status_words: String,
-    /// The writer's reason for a requirement not applicable (empty otherwise).
+    /// Its status.
+    pub status: MatrixStatus,
+    /// The writer's reason, for a requirement not applicable.
     pub reason: String,
 }
 
-/// Builds the matrix.
-pub fn context(spec: &Spec, trace: &[TraceEntry], doc: &DocumentInfo) -> Context {
+/// The supplier's columns, left empty for the supplier to answer.
+pub const SUPPLIER_COLUMNS: [&str; 3] = [
+    "Compliance (comply / partial / non-comply)",
+    "Deviation reference",
+    "Supplier remarks",
+];
+
+/// The rows of the matrix.
+pub fn rows(stated: &Stated<'_>, trace: &[TraceEntry]) -> Vec<MatrixRow> {
+    let spec = stated.spec();
     let mut by_row: BTreeMap<&str, Vec<String>> = BTreeMap::new();
     for f in &spec.values {
         if let Some(owner) = row_owner(&f.clause.id) {
             by_row.entry(owner).or_default().push(format!(
                 "{}: {}",
                 f.blank.name,
-                sections::value_text(&f.value)
+                typeset::value(f.blank, &f.value)
             ));
         }
     }
-    let rows = trace
+    trace
         .iter()
-        .map(|e| Row {
-            requirement: e.requirement.clone(),
-            title: e.title.clone(),
-            stated: stated(spec, e, &by_row),
-            tests: e.tests.clone(),
-            procedures: e.procedures.clone(),
-            classes: e.classes.clone(),
-            status: e.status,
-            status_words: e.status.words().to_owned(),
-            reason: e.reason.clone().unwrap_or_default(),
+        .map(|e| {
+            let values = stated_values(spec, e, &by_row);
+            let below = format!("{}.", e.requirement);
+            let has_text = spec.clauses.values().any(|n| {
+                (n.clause.id == e.requirement || n.clause.id.starts_with(&below))
+                    && n.remarks.as_deref().is_some_and(|r| !r.trim().is_empty())
+            });
+            let status = match e.status {
+                Status::NotApplicable => MatrixStatus::NotApplicable,
+                Status::WriterAdded => MatrixStatus::WriterAdded,
+                _ if values.is_empty() && !has_text && states_nothing(spec, &e.requirement) => {
+                    MatrixStatus::NotStated
+                }
+                Status::Verified => MatrixStatus::TestAssigned,
+                Status::NotVerified => MatrixStatus::NoTestIncluded,
+                Status::NoTestMethod => MatrixStatus::NoTestMethod,
+            };
+            let verification = if e.tests.is_empty() || status == MatrixStatus::NotStated {
+                ""
+            } else if e.tests.iter().all(|t| t == "6.6.1") {
+                "inspection"
+            } else {
+                "test"
+            };
+            MatrixRow {
+                requirement: e.requirement.clone(),
+                title: e.title.clone(),
+                stated: values,
+                verification,
+                tests: e.tests.clone(),
+                procedures: e.procedures.clone(),
+                classes: e.classes.clone(),
+                status,
+                reason: e.reason.clone().unwrap_or_default(),
+            }
         })
-        .collect();
-    Context {
-        doc: doc.clone(),
-        rows,
+        .collect()
+}
+
+/// Whether the document fills no blank of the requirement's clause or of any clause below it.
+fn states_nothing(spec: &Spec, requirement: &str) -> bool {
+    let below = format!("{requirement}.");
+    !spec
+        .values
+        .iter()
+        .any(|f| f.clause.id == requirement || f.clause.id.starts_with(&below))
+}
+
+/// Builds the matrix document.
+pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Document {
+    let spec = stated.spec();
+    let table = Table {
+        header: [
+            "Requirement",
+            "Title",
+            "Stated value",
+            "Verification",
+            "Tests",
+            "Procedures",
+            "Classes",
+            "Status",
+        ]
+        .into_iter()
+        .chain(SUPPLIER_COLUMNS)
+        .map(str::to_owned)
+        .collect(),
+        rows: rows
+            .iter()
+            .map(|r| Row {
+                anchor: Some(format!("row-{}", model::anchor(&r.requirement))),
+                cells: [
+                    vec![Inline::Ref(requirement_ref(spec, &r.requirement))],
+                    vec![Inline::text(r.title.clone())],
+                    join(r.stated.iter().map(|s| Inline::Value(s.clone())), "; "),
+                    vec![Inline::text(r.verification)],
+                    join(r.tests.iter().map(|t| Inline::Ref(test_ref(spec, t))), ", "),
+                    specification::refs(&r.procedures),
+                    vec![Inline::text(
+                        r.classes
+                            .iter()
+                            .map(|c| class_title(c))
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    )],
+                    vec![Inline::text(status_text(r))],
+                    Vec::new(),
+                    Vec::new(),
+                    Vec::new(),
+                ]
+                .to_vec(),
+            })
+            .collect(),
+    };
+    let clause = model::Clause {
+        id: "matrix".to_owned(),
+        number: String::new(),
+        title: "Requirements and the tests that verify them".to_owned(),
+        anchor: "matrix".to_owned(),
+        applicable: true,
+        blocks: vec![
+            Block::words(
+                "The specification assigns each requirement its tests; the last three columns are for the supplier to answer.",
+            ),
+            Block::Table(table),
+        ],
+        children: Vec::new(),
+    };
+    Document {
+        kind: Kind::ComplianceMatrix,
+        title: format!("{}: compliance matrix", specification::title(spec)),
+        control: control::control(spec, "Annex C", None),
+        draft,
+        landscape: true,
+        clauses: vec![clause],
     }
+}
+
+/// "not applicable: the writer's reason", or the status words.
+pub fn status_text(r: &MatrixRow) -> String {
+    if r.reason.is_empty() {
+        r.status.words().to_owned()
+    } else {
+        format!("{}: {}", r.status.words(), r.reason)
+    }
+}
+
+fn requirement_ref(spec: &Spec, id: &str) -> model::Ref {
+    let _ = spec;
+    model::clause_ref(id)
+}
+
+/// A test's link: a 6.6 method's row in the specification, a writer-added test in the procedure.
+fn test_ref(spec: &Spec, id: &str) -> model::Ref {
+    if spec.additions.tests.iter().any(|t| t.id == id) {
+        model::Ref {
+            document: Kind::TestProcedure,
+            anchor: model::anchor(id),
+            text: id.to_owned(),
+        }
+    } else {
+        model::clause_ref(id)
+    }
+}
+
+fn join(items: impl Iterator<Item = Inline>, sep: &str) -> Vec<Inline> {
+    let mut out = Vec::new();
+    for (i, item) in items.enumerate() {
+        if i > 0 {
+            out.push(Inline::text(sep));
+        }
+        out.push(item);
+    }
+    out
 }
 
 /// The values of a requirement's own blanks and of its subclauses that have no matrix row of their
 /// own; a writer-added requirement states its text.
-fn stated(spec: &Spec, e: &TraceEntry, by_row: &BTreeMap<&str, Vec<String>>) -> Vec<String> {
+fn stated_values(spec: &Spec, e: &TraceEntry, by_row: &BTreeMap<&str, Vec<String>>) -> Vec<String> {
     if e.status == Status::WriterAdded {
         return spec
             .additions

@@ -1,27 +1,36 @@
-//! The compliance matrix as CSV (RFC 4180): a header row and one row per requirement, the same rows
-//! as the `trace` of `check --format json`.
+//! The compliance matrix as CSV (RFC 4180): a header row and one row per requirement, the same
+//! rows as the matrix document, with the supplier's columns empty. Every cell a spreadsheet could
+//! take for a formula (a leading `=`, `+`, `-`, `@`, TAB or CR) is prefixed with `'`, so the cell
+//! shows the text instead of computing it; the tool writes no bare numbers, so none is exempt.
 
-use super::compliance::Row;
+use super::compliance::{MatrixRow, SUPPLIER_COLUMNS, status_text};
 
-const HEADER: [&str; 8] = [
+const HEADER: [&str; 9] = [
     "requirement",
     "title",
     "stated value",
+    "verification",
     "tests",
     "procedures",
     "classes",
     "status",
-    "reason",
+    "status text",
 ];
 
 /// The matrix as CSV text, CRLF line ends as RFC 4180 prescribes.
-pub fn matrix(rows: &[Row]) -> String {
+pub fn matrix(rows: &[MatrixRow]) -> String {
     let mut out = String::new();
-    line(&mut out, HEADER.iter().map(|h| (*h).to_owned()));
+    line(
+        &mut out,
+        HEADER
+            .iter()
+            .chain(SUPPLIER_COLUMNS.iter())
+            .map(|h| (*h).to_owned()),
+    );
     for r in rows {
         let status = match serde_json::to_value(r.status) {
             Ok(serde_json::Value::String(s)) => s,
-            _ => r.status_words.clone(),
+            _ => r.status.words().to_owned(),
         };
         line(
             &mut out,
@@ -29,11 +38,15 @@ pub fn matrix(rows: &[Row]) -> String {
                 r.requirement.clone(),
                 r.title.clone(),
                 r.stated.join("; "),
+                r.verification.to_owned(),
                 r.tests.join(" "),
                 r.procedures.join(" "),
                 r.classes.join(" "),
                 status,
-                r.reason.clone(),
+                status_text(r),
+                String::new(),
+                String::new(),
+                String::new(),
             ],
         );
     }
@@ -50,13 +63,10 @@ fn line(out: &mut String, fields: impl IntoIterator<Item = String>) {
     out.push_str("\r\n");
 }
 
-/// Quotes a field that holds a separator, a quote or a line break. A field a spreadsheet would
-/// evaluate as a formula (leading `=`, `+`, `@`, or `-` not starting a number) gets a leading `'`
-/// so the cell shows the writer's text instead of computing it.
+/// Neutralises a formula-looking cell, then quotes a field that holds a separator, a quote or a
+/// line break.
 fn field(s: &str) -> String {
-    let formula = s.starts_with(['=', '+', '@'])
-        || (s.starts_with('-') && s.len() > 1 && !s[1..].starts_with(|c: char| c.is_ascii_digit()));
-    let s = if formula {
+    let s = if s.starts_with(['=', '+', '-', '@', '\t', '\r']) {
         format!("'{s}")
     } else {
         s.to_owned()
@@ -73,11 +83,13 @@ mod tests {
     use super::field;
 
     #[test]
-    fn fields_are_quoted_only_when_needed() {
+    fn fields_are_quoted_only_when_needed_and_formulas_neutralised() {
         assert_eq!(field("5.3.1"), "5.3.1");
         assert_eq!(field("a, b"), "\"a, b\"");
         assert_eq!(field("say \"x\""), "\"say \"\"x\"\"\"");
         assert_eq!(field("=1+1"), "'=1+1");
-        assert_eq!(field("-40 .. 85 degC"), "-40 .. 85 degC");
+        assert_eq!(field("-1+cmd|' /C calc'!A0"), "'-1+cmd|' /C calc'!A0");
+        assert_eq!(field("\tx"), "'\tx");
+        assert_eq!(field("−40 °C to +85 °C"), "−40 °C to +85 °C");
     }
 }

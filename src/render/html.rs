@@ -1,130 +1,313 @@
-//! Markdown to one self-contained HTML page: pulldown-cmark (tables on), an id on every heading, a
-//! table of contents of the main clauses and their subclauses, inline CSS for screen and print.
-//!
-//! Raw HTML in the Markdown is shown as text: the templates write none, and the writer's text is
-//! escaped before it reaches the Markdown, so any that appears is printed, never passed through.
+//! The HTML printer of the document model: one self-contained page per document. The page shell
+//! and its CSS are templates (`document.html.j2`, `style.css`, replaceable with `--templates`);
+//! everything inside them is printed here from the tree, every text HTML-escaped. The print
+//! layout puts the specification number, revision and markings in the page margins (CSS `@page`
+//! margin boxes) with "page x of y", and the matrix on landscape pages.
 
-use std::collections::BTreeMap;
+use std::collections::BTreeSet;
 
-use minijinja::value::Serde;
 use minijinja::{Environment, Value, context};
-use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag, TagEnd, html};
-use serde::Serialize;
 
 use super::RenderError;
-use super::sections::DocumentInfo;
+use super::model::{Block, Clause, Document, Inline, Kind, Table};
 use super::templates;
 
-/// An entry of the table of contents.
-#[derive(Debug, Serialize)]
-struct TocEntry {
-    id: String,
-    text: String,
-    level: usize,
-}
-
-/// The page for one document's Markdown.
-pub fn page(
-    env: &Environment<'_>,
-    markdown: &str,
-    doc: &DocumentInfo,
-) -> Result<String, RenderError> {
-    let (body, title, toc) = body(markdown);
+/// The page for one document.
+pub fn page(env: &Environment<'_>, doc: &Document) -> Result<String, RenderError> {
     let css = templates::source(env, "style.css")?;
+    let mut used = BTreeSet::new();
+    let mut body = String::new();
+    for c in &doc.clauses {
+        clause(doc.kind, c, 2, &mut used, &mut body);
+    }
     let ctx = context! {
-        doc => Value::from(Serde(doc)),
-        title => title,
-        toc => Value::from(Serde(&toc)),
-        body => Value::from_safe_string(body),
+        title => doc.title.clone(),
         css => Value::from_safe_string(css),
+        page_css => Value::from_safe_string(page_css(doc)),
+        body_class => if doc.landscape { "wide" } else { "" },
+        control => Value::from_safe_string(control(doc)),
+        toc => Value::from_safe_string(toc(doc)),
+        body => Value::from_safe_string(body),
     };
-    templates::render(env, "document.html.j2", &ctx)
+    templates::render(env, "document.html.j2", ctx)
 }
 
-/// The HTML body, the text of the h1 and the table of contents (h2 and h3).
-fn body(markdown: &str) -> (String, String, Vec<TocEntry>) {
-    let mut events: Vec<Event> = Parser::new_ext(markdown, Options::ENABLE_TABLES)
-        .map(|e| match e {
-            Event::Html(t) | Event::InlineHtml(t) => Event::Text(t),
-            e => e,
-        })
-        .collect();
-    let mut used: BTreeMap<String, usize> = BTreeMap::new();
-    let mut toc = Vec::new();
-    let mut title = String::new();
-    let mut i = 0;
-    while i < events.len() {
-        if let Event::Start(Tag::Heading { level, .. }) = &events[i] {
-            let level = *level;
-            let mut text = String::new();
-            let mut j = i + 1;
-            while j < events.len() && !matches!(events[j], Event::End(TagEnd::Heading(_))) {
-                if let Event::Text(t) | Event::Code(t) = &events[j] {
-                    text.push_str(t);
-                }
-                j += 1;
-            }
-            let id = unique_id(&slug(&text), &mut used);
-            if level == HeadingLevel::H1 && title.is_empty() {
-                title = text.clone();
-            }
-            if matches!(level, HeadingLevel::H2 | HeadingLevel::H3) {
-                toc.push(TocEntry {
-                    id: id.clone(),
-                    text: text.clone(),
-                    level: level as usize,
-                });
-            }
-            events[i] = Event::Start(Tag::Heading {
-                level,
-                id: Some(CowStr::from(id)),
-                classes: Vec::new(),
-                attrs: Vec::new(),
-            });
-            i = j;
+/// The type of the running header and footer.
+const BOX: &str = "font: 8pt Arial, sans-serif; color: #333;";
+
+/// The running header and footer of every printed page, from the document's own control data.
+fn page_css(doc: &Document) -> String {
+    let c = &doc.control;
+    let mut left = c.number.clone();
+    if !c.revision.is_empty() {
+        left.push_str(&format!(", revision {}", c.revision));
+    }
+    let mut markings = c.markings.join(" · ");
+    if doc.draft {
+        markings = if markings.is_empty() {
+            "DRAFT".to_owned()
+        } else {
+            format!("DRAFT · {markings}")
+        };
+    }
+    let size = if doc.landscape { "A4 landscape" } else { "A4" };
+    format!(
+        "@page {{ size: {size}; margin: 24mm 16mm 22mm;\n  @top-left {{ content: {}; width: 30%; {BOX} }}\n  @top-right {{ content: {}; width: 70%; {BOX} }}\n  @bottom-left {{ content: {}; width: 75%; {BOX} }}\n  @bottom-right {{ content: \"page \" counter(page) \" of \" counter(pages); width: 25%; {BOX} }}\n}}\n",
+        css_string(&left),
+        css_string(&markings),
+        css_string(&doc.title),
+    )
+}
+
+/// A CSS string literal.
+fn css_string(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' | '\r' => out.push_str("\\A "),
+            '<' => out.push_str("\\3C "),
+            c => out.push(c),
         }
-        i += 1;
     }
-    let mut out = String::new();
-    html::push_html(&mut out, events.into_iter());
-    (out, title, toc)
+    out.push('"');
+    out
 }
 
-/// An id from a heading: its clause number when it starts with one ("5.3.1 Input rate limits" →
-/// "clause-5-3-1"), else its words.
-fn slug(text: &str) -> String {
-    let first = text.split_whitespace().next().unwrap_or("");
-    if first.starts_with(|c: char| c.is_ascii_digit())
-        && first.chars().all(|c| c.is_ascii_digit() || c == '.')
-    {
-        return format!("clause-{}", first.trim_end_matches('.').replace('.', "-"));
+fn control(doc: &Document) -> String {
+    let c = &doc.control;
+    let mut out = String::from("<header class=\"document-control\">\n");
+    out.push_str(&format!("<h1>{}</h1>\n", escape(&doc.title)));
+    if doc.draft {
+        out.push_str("<p class=\"draft\">DRAFT: not released</p>\n");
     }
-    let words: String = text
-        .chars()
-        .map(|c| {
-            if c.is_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '-'
+    for m in &c.markings {
+        out.push_str(&format!("<p class=\"marking\">{}</p>\n", escape(m)));
+    }
+    out.push_str("<table class=\"identification\">\n");
+    for (label, value) in &c.identification {
+        out.push_str(&format!(
+            "<tr><th scope=\"row\">{}</th><td>{}</td></tr>\n",
+            escape(label),
+            escape(value)
+        ));
+    }
+    out.push_str("</table>\n");
+    if !c.revisions.is_empty() {
+        out.push_str("<table class=\"revisions\">\n<caption>Revision record</caption>\n<thead><tr><th>Revision</th><th>Date</th><th>Description</th><th>Approved by</th></tr></thead>\n<tbody>\n");
+        for r in &c.revisions {
+            out.push_str(&format!(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                escape(&r.letter),
+                escape(&r.date),
+                escape(&r.description),
+                escape(&r.approved_by)
+            ));
+        }
+        out.push_str("</tbody>\n</table>\n");
+    }
+    if !c.approvals.is_empty() {
+        out.push_str("<table class=\"approvals\">\n<caption>Approvals</caption>\n<thead><tr><th>Role</th><th>Name</th><th>Signature</th><th>Date</th></tr></thead>\n<tbody>\n");
+        for a in &c.approvals {
+            out.push_str(&format!(
+                "<tr><td>{}</td><td>{}</td><td class=\"signature\"></td><td class=\"signature\"></td></tr>\n",
+                escape(&a.role),
+                escape(&a.name)
+            ));
+        }
+        out.push_str("</tbody>\n</table>\n");
+    }
+    out.push_str("</header>\n");
+    out
+}
+
+/// The table of contents: the main clauses and their subclauses, as links.
+fn toc(doc: &Document) -> String {
+    let mut out = String::from("<nav class=\"toc\">\n<p class=\"toc-title\">Contents</p>\n<ul>\n");
+    for c in &doc.clauses {
+        out.push_str(&toc_entry(c, 2));
+        for child in &c.children {
+            out.push_str(&toc_entry(child, 3));
+        }
+    }
+    out.push_str("</ul>\n</nav>\n");
+    out
+}
+
+fn toc_entry(c: &Clause, level: usize) -> String {
+    format!(
+        "<li class=\"toc-{level}\"><a href=\"#{}\">{}</a></li>\n",
+        escape(&c.anchor),
+        escape(&heading(c))
+    )
+}
+
+fn heading(c: &Clause) -> String {
+    if c.number.is_empty() {
+        c.title.clone()
+    } else {
+        format!("{} {}", c.number, c.title)
+    }
+}
+
+fn clause(kind: Kind, c: &Clause, level: usize, used: &mut BTreeSet<String>, out: &mut String) {
+    let class = if c.applicable {
+        "clause"
+    } else {
+        "clause not-applicable"
+    };
+    let id = if used.insert(c.anchor.clone()) {
+        format!(" id=\"{}\"", escape(&c.anchor))
+    } else {
+        String::new()
+    };
+    let h = level.min(6);
+    out.push_str(&format!(
+        "<section class=\"{class}\"{id}>\n<h{h}>{}</h{h}>\n",
+        escape(&heading(c))
+    ));
+    for b in &c.blocks {
+        block(kind, b, used, out);
+    }
+    for child in &c.children {
+        clause(kind, child, level + 1, used, out);
+    }
+    out.push_str("</section>\n");
+}
+
+fn block(kind: Kind, b: &Block, used: &mut BTreeSet<String>, out: &mut String) {
+    match b {
+        Block::Paragraph { inlines } => {
+            out.push_str("<p>");
+            inline(kind, inlines, out);
+            out.push_str("</p>\n");
+        }
+        Block::List { ordered, items } => {
+            let tag = if *ordered { "ol" } else { "ul" };
+            out.push_str(&format!("<{tag}>\n"));
+            for item in items {
+                out.push_str("<li>");
+                // A single paragraph sits in the item directly.
+                match item.as_slice() {
+                    [Block::Paragraph { inlines }] => inline(kind, inlines, out),
+                    blocks => {
+                        for b in blocks {
+                            block(kind, b, used, out);
+                        }
+                    }
+                }
+                out.push_str("</li>\n");
             }
-        })
-        .collect();
-    let s: Vec<&str> = words.split('-').filter(|w| !w.is_empty()).collect();
-    if s.is_empty() {
-        "section".to_owned()
-    } else {
-        s.join("-")
+            out.push_str(&format!("</{tag}>\n"));
+        }
+        Block::Table(t) => table(kind, t, used, out),
+        Block::Equation(e) => {
+            out.push_str(&format!(
+                "<math display=\"block\" class=\"equation\">{}</math>\n",
+                e.mathml
+            ));
+        }
+        Block::Writer { field, blocks } => {
+            out.push_str(&format!(
+                "<div class=\"writer writer-{}\">\n",
+                escape(field)
+            ));
+            for b in blocks {
+                block(kind, b, used, out);
+            }
+            out.push_str("</div>\n");
+        }
+        Block::NotApplicable { reason } => {
+            out.push_str(
+                "<div class=\"not-applicable-note\">\n<p><strong>Not applicable.</strong></p>\n",
+            );
+            for b in reason {
+                block(kind, b, used, out);
+            }
+            out.push_str("</div>\n");
+        }
     }
 }
 
-fn unique_id(base: &str, used: &mut BTreeMap<String, usize>) -> String {
-    let n = used.entry(base.to_owned()).or_insert(0);
-    *n += 1;
-    if *n == 1 {
-        base.to_owned()
-    } else {
-        format!("{base}-{n}")
+fn table(kind: Kind, t: &Table, used: &mut BTreeSet<String>, out: &mut String) {
+    out.push_str("<table>\n<thead><tr>");
+    for h in &t.header {
+        out.push_str(&format!("<th>{}</th>", escape(h)));
     }
+    out.push_str("</tr></thead>\n<tbody>\n");
+    for r in &t.rows {
+        match &r.anchor {
+            Some(a) if used.insert(a.clone()) => {
+                out.push_str(&format!("<tr id=\"{}\">", escape(a)));
+            }
+            _ => out.push_str("<tr>"),
+        }
+        for c in &r.cells {
+            out.push_str("<td>");
+            inline(kind, c, out);
+            out.push_str("</td>");
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</tbody>\n</table>\n");
+}
+
+fn inline(kind: Kind, inlines: &[Inline], out: &mut String) {
+    for i in inlines {
+        match i {
+            Inline::Text(t) => out.push_str(&escape(t).replace('\n', "<br>\n")),
+            Inline::Value(t) => {
+                out.push_str(&format!("<span class=\"value\">{}</span>", escape(t)))
+            }
+            Inline::Written(t) => out.push_str(&format!(
+                "<span class=\"value written\">{}</span>",
+                escape(t).replace('\n', "<br>\n")
+            )),
+            Inline::Placeholder(t) => {
+                out.push_str(&format!("<mark class=\"placeholder\">{}</mark>", escape(t)))
+            }
+            Inline::Ref(r) => {
+                let file = if r.document == kind {
+                    String::new()
+                } else {
+                    format!("{}.html", r.document.stem())
+                };
+                out.push_str(&format!(
+                    "<a href=\"{file}#{}\">{}</a>",
+                    escape(&r.anchor),
+                    escape(&r.text)
+                ));
+            }
+            Inline::Emphasis(v) => {
+                out.push_str("<em>");
+                inline(kind, v, out);
+                out.push_str("</em>");
+            }
+            Inline::Strong(v) => {
+                out.push_str("<strong>");
+                inline(kind, v, out);
+                out.push_str("</strong>");
+            }
+            Inline::Code(t) => out.push_str(&format!("<code>{}</code>", escape(t))),
+        }
+    }
+}
+
+/// HTML-escapes text for element content and attribute values.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -132,11 +315,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn headings_get_unique_ids_and_raw_html_is_text() {
-        let (html, title, toc) = body("# T\n\n## 5.3 A\n\n## 5.3 A\n\n<b>x</b>\n");
-        assert_eq!(title, "T");
-        assert_eq!(toc[0].id, "clause-5-3");
-        assert_eq!(toc[1].id, "clause-5-3-2");
-        assert!(html.contains("&lt;b&gt;x&lt;/b&gt;"), "{html}");
+    fn css_strings_cannot_close_the_style() {
+        assert_eq!(css_string("a\"b</style>"), "\"a\\\"b\\3C /style>\"");
+        assert_eq!(escape("<b>&'\""), "&lt;b&gt;&amp;&#39;&quot;");
     }
 }

@@ -2,18 +2,27 @@
 //! Annex C trace: the filled Part I specification (clauses 3 to 8), the Part II test procedure
 //! (clauses 9 to 12) and the compliance matrix of Annex C.
 //!
-//! Each document is a plain serde context (`specification`, `test_procedure`, `compliance`) rendered
-//! by a minijinja template (`templates`) to Markdown, converted to one self-contained HTML page
-//! (`html`); the matrix is also written as CSV (`csv`). Nothing here reads the clock or iterates a
-//! hash map, so the same input gives the same bytes.
+//! Each document is built once as a format-neutral tree (`model`) by its builder
+//! (`specification`, `test_procedure`, `compliance`, on the shared clause tree of `sections`, the
+//! filled references of `references`, the typeset values of `typeset`, the writer's text of
+//! `writer_text`, the 8.3 equations of `equation` and the document control of `control`); the
+//! printers (`markdown`, `html`, `csv`) lay that tree out and add no content of their own. Nothing
+//! here reads the clock or iterates a hash map, so the same input gives the same bytes.
 
 mod compliance;
+mod control;
 mod csv;
+mod equation;
 mod html;
+mod markdown;
+pub mod model;
+mod references;
 mod sections;
 mod specification;
 mod templates;
 mod test_procedure;
+mod typeset;
+mod writer_text;
 
 use std::fmt;
 use std::path::PathBuf;
@@ -21,8 +30,9 @@ use std::path::PathBuf;
 use crate::spec::Spec;
 use crate::trace::TraceEntry;
 
-pub use sections::{Item, Section};
+pub use compliance::{MatrixRow, MatrixStatus};
 pub use templates::TEMPLATE_NAMES;
+pub use writer_text::plain as plain_text;
 
 /// An output format of `render`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -105,6 +115,33 @@ impl std::error::Error for RenderError {
     }
 }
 
+/// The three documents of a bound specification as trees, and the matrix rows.
+pub struct Documents {
+    /// The specification, the test procedure and the compliance matrix, in that order.
+    pub documents: [model::Document; 3],
+    /// The rows of the compliance matrix (also printed as CSV).
+    pub matrix: Vec<MatrixRow>,
+    /// Empty blanks shown as placeholders.
+    pub placeholders: usize,
+}
+
+/// Builds the documents of a bound specification.
+pub fn documents(spec: &Spec, trace: &[TraceEntry], draft: bool) -> Documents {
+    let stated = sections::Stated::new(spec);
+    let tests = specification::included_tests(spec, trace);
+    let matrix = compliance::rows(&stated, trace);
+    let documents = [
+        specification::document(&stated, &tests, draft),
+        test_procedure::document(&stated, &tests, draft),
+        compliance::document(&stated, &matrix, draft),
+    ];
+    Documents {
+        documents,
+        matrix,
+        placeholders: stated.placeholders(),
+    }
+}
+
 /// Renders the documents of a bound specification in the requested formats.
 pub fn render(
     spec: &Spec,
@@ -112,51 +149,31 @@ pub fn render(
     options: &Options,
 ) -> Result<Rendered, RenderError> {
     let env = templates::environment(options.templates.as_deref())?;
-    let mut counter = sections::Placeholders::default();
-    let doc = sections::document_info(spec);
-    let stated = sections::Stated::new(spec);
-    let tests = specification::included_tests(spec, trace);
-    let spec_ctx = specification::context(&stated, tests.clone(), &doc, &mut counter);
-    let proc_ctx = test_procedure::context(&stated, trace, tests, &doc, &mut counter);
-    let matrix = compliance::context(spec, trace, &doc);
+    let built = documents(spec, trace, options.draft);
     let mut files = Vec::new();
-    let documents: [(&str, String); 3] = [
-        (
-            "specification",
-            templates::render(&env, "specification.md.j2", &spec_ctx)?,
-        ),
-        (
-            "test-procedure",
-            templates::render(&env, "test-procedure.md.j2", &proc_ctx)?,
-        ),
-        (
-            "compliance-matrix",
-            templates::render(&env, "compliance-matrix.md.j2", &matrix)?,
-        ),
-    ];
-    for (stem, markdown) in &documents {
+    for doc in &built.documents {
+        let stem = doc.kind.stem();
         if options.formats.contains(&Format::Markdown) {
             files.push(RenderedFile {
                 name: format!("{stem}.md"),
-                bytes: markdown.clone().into_bytes(),
+                bytes: markdown::print(doc).into_bytes(),
             });
         }
         if options.formats.contains(&Format::Html) {
-            let page = html::page(&env, markdown, &doc)?;
             files.push(RenderedFile {
                 name: format!("{stem}.html"),
-                bytes: page.into_bytes(),
+                bytes: html::page(&env, doc)?.into_bytes(),
             });
         }
-        if *stem == "compliance-matrix" && options.formats.contains(&Format::Csv) {
+        if doc.kind == model::Kind::ComplianceMatrix && options.formats.contains(&Format::Csv) {
             files.push(RenderedFile {
                 name: format!("{stem}.csv"),
-                bytes: csv::matrix(&matrix.rows).into_bytes(),
+                bytes: csv::matrix(&built.matrix).into_bytes(),
             });
         }
     }
     Ok(Rendered {
         files,
-        placeholders: counter.count(),
+        placeholders: built.placeholders,
     })
 }

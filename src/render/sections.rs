@@ -1,176 +1,26 @@
-//! The clause sections shared by the specification and the test procedure: which clauses of the
-//! catalog a document shows, their filled values as the writer wrote them, and placeholders for the
-//! blanks still empty.
+//! The clause tree of a document: which clauses of the catalog it shows, each one's content — the
+//! clause's sentence with its blanks filled and typeset, the values of clauses without a sentence,
+//! the computed clause references, the writer's remarks — and the subclauses below it. A clause
+//! that states nothing prints its heading only; a clause that does not apply prints the writer's
+//! reason and none of its subclauses.
 
+use std::cell::Cell;
 use std::collections::{BTreeMap, BTreeSet};
 
-use serde::Serialize;
+use super::model::{self, Block, Inline};
+use super::{references, writer_text};
+use crate::spec::{EmptyBlank, Filled, Spec, is_computed};
+use crate::standard::{
+    Blank, Clause, Part, ReferenceTarget, Sentence, SentencePart, catalog, parent_id,
+};
 
-use crate::spec::{BlankValue, EmptyBlank, Filled, Spec};
-use crate::standard::{Blank, Clause, ClauseRole, Sentence, SentencePart, catalog, parent_id};
-
-/// The document's identification (the project blanks `document.*` and clause 9's blanks).
-#[derive(Clone, Debug, Serialize)]
-pub struct DocumentInfo {
-    /// X.document.title.
-    pub title: String,
-    /// 9: the gyro specification number.
-    pub number: String,
-    /// X.document.revision.
-    pub revision: String,
-    /// X.document.date, the only date printed.
-    pub date: String,
-    /// "IEEE Std 1431-2004".
-    pub standard: String,
-}
-
-/// Counts the placeholders shown for empty blanks.
-#[derive(Debug, Default)]
-pub struct Placeholders(usize);
-
-impl Placeholders {
-    /// How many were shown.
-    pub fn count(&self) -> usize {
-        self.0
-    }
-}
-
-/// One clause as a document shows it.
-#[derive(Clone, Debug, Serialize)]
-pub struct Section {
-    /// The clause number as printed ("5.3.3.1.2 a)").
-    pub number: String,
-    /// The catalog id ("5.3.3.1.2.a").
-    pub id: String,
-    /// The standard's title.
-    pub title: String,
-    /// The Markdown heading level (2 for a main clause, at most 6).
-    pub level: usize,
-    /// What the clause is (kebab-case role).
-    pub role: ClauseRole,
-    /// This project's one line on the clause (empty when the catalog gives none).
-    pub summary: String,
-    /// False when the writer (or an enclosing clause) marked it not applicable.
-    pub applicable: bool,
-    /// The writer's reason when not applicable (empty when none was given).
-    pub reason: String,
-    /// The values of its blanks, filled or placeholders (clauses without a sentence).
-    pub values: Vec<Item>,
-    /// The requirement in this project's words with the values in place, one per list item.
-    pub sentences: Vec<Vec<Piece>>,
-    /// True when the sentences are items of a list the writer repeats (printed as a list).
-    pub list: bool,
-}
-
-/// A piece of a sentence.
-#[derive(Clone, Debug, Serialize)]
-pub struct Piece {
-    /// The words, the value as written, or the placeholder text.
-    pub text: String,
-    /// "text", "value" or "placeholder".
-    pub kind: &'static str,
-}
-
-/// One blank of a section.
-#[derive(Clone, Debug, Serialize)]
-pub struct Item {
-    /// The blank's name, with the list item it belongs to ("positive limit, item 2").
-    pub name: String,
-    /// The value as written, with its unit, or the placeholder text.
-    pub value: String,
-    /// False for a placeholder.
-    pub filled: bool,
-    /// True for a clause reference the tool computed from the trace.
-    pub computed: bool,
-}
-
-/// The identification of the document.
-pub fn document_info(spec: &Spec) -> DocumentInfo {
-    let text = |path: &str| {
-        spec.value_at(path)
-            .map(|f| value_text(&f.value))
-            .unwrap_or_default()
-    };
-    DocumentInfo {
-        title: text("document.title"),
-        number: text("document.specification_number"),
-        revision: text("document.revision"),
-        date: text("document.date"),
-        standard: catalog().standard.replace("IEEE ", "IEEE Std "),
-    }
-}
-
-/// A filled value as the writer wrote it: the number's own text and the unit's spelling.
-pub fn value_text(v: &BlankValue) -> String {
-    match v {
-        BlankValue::Quantity(q) => q.to_string(),
-        BlankValue::Number(_, text) => text.clone(),
-        BlankValue::Range(r) => r.to_string(),
-        BlankValue::Tolerance(t) => t.to_string(),
-        BlankValue::Statistic(s) => s.to_string(),
-        BlankValue::Text(t) => t.clone(),
-    }
-}
-
-/// The clause number as printed: a lettered item's letter follows its clause ("5.3.3.1.2 a)").
-pub fn number(id: &str) -> String {
-    match id.rsplit_once('.') {
-        Some((head, letter)) if letter.len() == 1 && letter.as_bytes()[0].is_ascii_lowercase() => {
-            format!("{head} {letter})")
-        }
-        _ => id.to_owned(),
-    }
-}
-
-/// Where the clause would sit below its main clause: h2 for "5", h3 for "5.3", at most h6; a
-/// project parameter ("X.…") is an h3 below the specification's own section of them.
-fn level(id: &str) -> usize {
-    if id.starts_with("X.") {
-        return 3;
-    }
-    (id.split('.').count() + 1).min(6)
-}
-
-/// Whether the clause or an enclosing one is marked not applicable, and the writer's reason.
-fn applicability(spec: &Spec, id: &str) -> (bool, String) {
-    let mut cur = Some(id);
-    while let Some(c) = cur {
-        if let Some(node) = spec.clauses.get(c)
-            && !node.applicable
-        {
-            return (false, node.reason.clone().unwrap_or_default());
-        }
-        cur = parent_id(c);
-    }
-    (true, String::new())
-}
-
-/// The list item of a concrete path: the indices where the blank's path has `0` segments
-/// ("requirements.input_rate_limits.ranges.1.positive" → "item 2").
-fn item_suffix(pattern: &str, concrete: &str) -> String {
-    let indices: Vec<String> = pattern
-        .split('.')
-        .zip(concrete.split('.'))
-        .filter(|(p, _)| *p == "0")
-        .map(|(_, c)| {
-            c.parse::<usize>()
-                .map_or(c.to_owned(), |i| (i + 1).to_string())
-        })
-        .collect();
-    if indices.is_empty() {
-        String::new()
-    } else {
-        format!(", item {}", indices.join("."))
-    }
-}
-
-/// The document's values grouped by clause, built once per render: every section and every
-/// "does the document state this clause" question looks its clause up here instead of scanning
-/// the document's values.
+/// The document's values grouped by clause, built once per render, and the count of
+/// placeholders shown for empty blanks.
 pub struct Stated<'a> {
     spec: &'a Spec,
     filled: BTreeMap<&'a str, Vec<&'a Filled>>,
     empty: BTreeMap<&'a str, Vec<&'a EmptyBlank>>,
+    placeholders: Cell<usize>,
 }
 
 impl<'a> Stated<'a> {
@@ -188,12 +38,18 @@ impl<'a> Stated<'a> {
             spec,
             filled,
             empty,
+            placeholders: Cell::new(0),
         }
     }
 
     /// The document.
     pub fn spec(&self) -> &'a Spec {
         self.spec
+    }
+
+    /// How many placeholders were shown.
+    pub fn placeholders(&self) -> usize {
+        self.placeholders.get()
     }
 
     /// Whether the document states something for the clause: its node, a filled or an empty blank.
@@ -213,29 +69,54 @@ impl<'a> Stated<'a> {
     pub fn empty(&self, id: &str) -> &[&'a EmptyBlank] {
         self.empty.get(id).map_or(&[], Vec::as_slice)
     }
-}
 
-/// The test method a blank of a shared clause-12 outline belongs to (" (6.6.17.1 Temperature)"),
-/// empty where the clause serves one method.
-fn test_suffix(c: &Clause, blank: &Blank) -> String {
-    if c.part != crate::standard::Part::II {
-        return String::new();
+    /// The writer's remarks on a clause.
+    pub fn remarks(&self, id: &str) -> Option<&'a str> {
+        self.spec
+            .clauses
+            .get(id)
+            .and_then(|n| n.remarks.as_deref())
+            .filter(|r| !r.trim().is_empty())
     }
-    super::test_procedure::serving_test(c, blank)
-        .map(|t| format!(" ({} {})", t.id, t.title))
-        .unwrap_or_default()
+
+    /// Whether the clause and every enclosing one apply, and the writer's reason where one does not.
+    pub fn applicability(&self, id: &str) -> (bool, Option<&'a str>) {
+        let mut cur = Some(id);
+        while let Some(c) = cur {
+            if let Some(node) = self.spec.clauses.get(c)
+                && !node.applicable
+            {
+                return (false, node.reason.as_deref());
+            }
+            cur = parent_id(c);
+        }
+        (true, None)
+    }
+
+    /// A placeholder for an empty blank (counted).
+    fn placeholder(&self, blank: &Blank, clause: &Clause) -> Inline {
+        Inline::Placeholder(self.placeholder_text(blank, clause))
+    }
+
+    /// The text of a placeholder for an empty blank (counted).
+    pub fn placeholder_text(&self, blank: &Blank, clause: &Clause) -> String {
+        self.placeholders.set(self.placeholders.get() + 1);
+        format!(
+            "[to be filled: {}, clause {}]",
+            blank.name,
+            model::number(&clause.id)
+        )
+    }
 }
 
-/// The sections of one part of the standard, in catalog order: the clauses `shown` selects and
-/// every clause enclosing one of them. A clause inside a not-applicable clause is left out; the
-/// not-applicable clause itself is shown with the writer's reason.
-pub fn sections(
+/// The clauses of one part of the standard, in catalog order, nested: the clauses `shown` selects
+/// and every clause enclosing one of them. `extra` adds a clause's document-specific content
+/// (tables, equations) after its own.
+pub fn tree(
     stated: &Stated<'_>,
     shown: impl Fn(&Clause) -> bool,
-    computed: impl Fn(&Clause) -> Vec<Item>,
-    draft: &mut Placeholders,
-) -> Vec<Section> {
-    let spec = stated.spec;
+    extra: impl Fn(&Clause) -> Vec<Block>,
+) -> Vec<model::Clause> {
     let cat = catalog();
     let mut ids: BTreeSet<&str> = BTreeSet::new();
     for c in cat.clauses.iter().filter(|c| shown(c)) {
@@ -245,77 +126,239 @@ pub fn sections(
             cur = parent_id(id);
         }
     }
-    let mut out = Vec::new();
+    let mut flat: Vec<model::Clause> = Vec::new();
     for c in cat.clauses.iter().filter(|c| ids.contains(c.id.as_str())) {
-        let (applicable, reason) = applicability(spec, &c.id);
-        let parent_out = parent_id(&c.id).is_some_and(|p| !applicability(spec, p).0);
-        if parent_out {
+        if parent_id(&c.id).is_some_and(|p| !stated.applicability(p).0) {
             continue;
         }
-        let mut values = Vec::new();
-        let mut sentences = Vec::new();
-        let list = c.blanks.iter().any(|b| b.path.split('.').any(|p| p == "0"));
-        if let (true, Some(sentence)) = (applicable, &c.sentence) {
-            sentences = fill_sentences(stated, c, sentence, draft);
-        } else if applicable {
-            for f in stated.filled(&c.id) {
-                values.push(Item {
-                    name: format!(
-                        "{}{}{}",
-                        f.blank.name,
-                        item_suffix(&f.blank.path, &f.path),
-                        test_suffix(c, f.blank)
-                    ),
-                    value: value_text(&f.value),
-                    filled: true,
-                    computed: false,
-                });
-            }
-            for e in stated.empty(&c.id) {
-                draft.0 += 1;
-                values.push(Item {
-                    name: format!(
-                        "{}{}{}",
-                        e.blank.name,
-                        item_suffix(&e.blank.path, &e.path),
-                        test_suffix(c, e.blank)
-                    ),
-                    value: format!("[to be filled: {}, clause {}]", e.blank.name, c.id),
-                    filled: false,
-                    computed: false,
-                });
-            }
-            values.extend(computed(c));
+        flat.push(clause(stated, c, &extra));
+    }
+    nest(flat)
+}
+
+/// One clause with its content (no subclauses yet).
+pub fn clause(
+    stated: &Stated<'_>,
+    c: &Clause,
+    extra: &impl Fn(&Clause) -> Vec<Block>,
+) -> model::Clause {
+    let (applicable, reason) = stated.applicability(&c.id);
+    let blocks = if applicable {
+        let mut b = content(stated, c);
+        b.extend(extra(c));
+        if let Some(r) = stated.remarks(&c.id) {
+            b.push(Block::Writer {
+                field: "remarks".to_owned(),
+                blocks: writer_text::blocks(r),
+            });
         }
-        out.push(Section {
-            number: number(&c.id),
-            id: c.id.clone(),
-            title: c.title.clone(),
-            level: level(&c.id),
-            role: c.role,
-            summary: c.summary.clone(),
-            applicable,
-            reason,
-            values,
-            sentences,
-            list,
-        });
+        b
+    } else {
+        vec![Block::NotApplicable {
+            reason: reason.map(writer_text::blocks).unwrap_or_default(),
+        }]
+    };
+    model::Clause {
+        id: c.id.clone(),
+        number: model::number(&c.id),
+        title: c.title.clone(),
+        anchor: model::anchor(&c.id),
+        applicable,
+        blocks,
+        children: Vec::new(),
+    }
+}
+
+/// Nests clauses given in pre-order: each goes below the nearest earlier one whose id encloses it.
+pub fn nest(flat: Vec<model::Clause>) -> Vec<model::Clause> {
+    let mut roots: Vec<model::Clause> = Vec::new();
+    let mut stack: Vec<model::Clause> = Vec::new();
+    for c in flat {
+        while let Some(top) = stack.last() {
+            if c.id.starts_with(&format!("{}.", top.id)) {
+                break;
+            }
+            let done = stack.pop().expect("stack is not empty");
+            attach(&mut stack, &mut roots, done);
+        }
+        stack.push(c);
+    }
+    while let Some(done) = stack.pop() {
+        attach(&mut stack, &mut roots, done);
+    }
+    roots
+}
+
+fn attach(stack: &mut [model::Clause], roots: &mut Vec<model::Clause>, c: model::Clause) {
+    match stack.last_mut() {
+        Some(parent) => parent.children.push(c),
+        None => roots.push(c),
+    }
+}
+
+/// The clause's own content: its filled sentence, or its values; its computed references.
+fn content(stated: &Stated<'_>, c: &Clause) -> Vec<Block> {
+    let mut blocks = Vec::new();
+    match &c.sentence {
+        Some(sentence) if c.blanks.is_empty() => {
+            if stated.spec().clauses.contains_key(c.id.as_str()) {
+                let mut inlines = Vec::new();
+                write_parts(&sentence.parts, &[], &mut inlines);
+                blocks.push(Block::paragraph(inlines));
+            }
+        }
+        Some(sentence) => {
+            let sentences = fill_sentences(stated, c, sentence);
+            if sentences.len() > 1 {
+                blocks.push(Block::List {
+                    ordered: false,
+                    items: sentences
+                        .into_iter()
+                        .map(|s| vec![Block::paragraph(s)])
+                        .collect(),
+                });
+            } else {
+                blocks.extend(sentences.into_iter().map(Block::paragraph));
+            }
+        }
+        None => {
+            let items = values(stated, c);
+            if !items.is_empty() {
+                blocks.push(Block::List {
+                    ordered: false,
+                    items: items
+                        .into_iter()
+                        .map(|i| vec![Block::paragraph(i)])
+                        .collect(),
+                });
+            }
+        }
+    }
+    if c.part == Part::II {
+        blocks.extend(reference_sentences(stated, c));
+    }
+    blocks
+}
+
+/// The values of a clause without a sentence, one "name: value" line each.
+fn values(stated: &Stated<'_>, c: &Clause) -> Vec<Vec<Inline>> {
+    let mut out = Vec::new();
+    for f in stated.filled(&c.id) {
+        if is_computed(c, f.blank) {
+            continue;
+        }
+        out.push(vec![
+            Inline::text(format!(
+                "{}{}{}: ",
+                capital(&f.blank.name),
+                item_suffix(&f.blank.path, &f.path),
+                test_suffix(c, f.blank)
+            )),
+            Inline::value(f.blank, &f.value),
+        ]);
+    }
+    for e in stated.empty(&c.id) {
+        if is_computed(c, e.blank) {
+            continue;
+        }
+        out.push(vec![
+            Inline::text(format!(
+                "{}{}{}: ",
+                capital(&e.blank.name),
+                item_suffix(&e.blank.path, &e.path),
+                test_suffix(c, e.blank)
+            )),
+            stated.placeholder(e.blank, c),
+        ]);
     }
     out
 }
 
-/// The values of one list item: the index of each blank in the clause and its piece.
-type ItemValues = Vec<(usize, Piece)>;
+/// The clause-reference blanks of a Part II clause as sentences, each naming what the blank asks
+/// for; a blank held by one method of several (the 12.17 outline) speaks for that method and is
+/// left out when the document does not include it.
+fn reference_sentences(stated: &Stated<'_>, c: &Clause) -> Vec<Block> {
+    let spec = stated.spec();
+    let blanks: Vec<&Blank> = c.blanks.iter().filter(|b| b.refers.is_some()).collect();
+    let judged = |b: &Blank| {
+        b.refers.as_ref().is_some_and(|r| {
+            matches!(
+                r.target,
+                ReferenceTarget::JudgedRequirement | ReferenceTarget::EnvironmentRequirement
+            )
+        })
+    };
+    let mut names: Vec<&str> = blanks
+        .iter()
+        .filter(|b| judged(b))
+        .map(|b| b.name.as_str())
+        .collect();
+    names.dedup();
+    let several = names.len() > 1;
+    let mut out = Vec::new();
+    for b in &blanks {
+        let Some(reference) = &b.refers else {
+            continue;
+        };
+        let serving = super::test_procedure::serving_test(c, b);
+        if serving.is_some_and(|t| !spec.includes(&t.id)) {
+            continue;
+        }
+        let resolved = references::resolve(spec, reference, serving);
+        let mut inlines = Vec::new();
+        if let Some(t) = serving {
+            inlines.push(Inline::text("For "));
+            inlines.push(Inline::Ref(model::clause_ref(&t.id)));
+            inlines.push(Inline::text(format!(" {}: ", t.title)));
+        }
+        let name = (several && judged(b)).then_some(b.name.as_str());
+        inlines.extend(references::sentence(
+            reference.target,
+            name,
+            serving.is_some(),
+            &resolved,
+        ));
+        out.push(Block::paragraph(merge(inlines)));
+    }
+    out
+}
+
+/// The list item of a concrete path: the indices where the blank's path has `0` segments
+/// ("requirements.input_rate_limits.ranges.1.positive" → ", item 2").
+fn item_suffix(pattern: &str, concrete: &str) -> String {
+    let indices: Vec<String> = pattern
+        .split('.')
+        .zip(concrete.split('.'))
+        .filter(|(p, _)| *p == "0")
+        .map(|(_, c)| {
+            c.parse::<usize>()
+                .map_or(c.to_owned(), |i| (i + 1).to_string())
+        })
+        .collect();
+    if indices.is_empty() {
+        String::new()
+    } else {
+        format!(", item {}", indices.join("."))
+    }
+}
+
+/// The test method a blank of a shared clause-12 outline belongs to (" (6.6.17.1 Temperature)"),
+/// empty where the clause serves one method.
+fn test_suffix(c: &Clause, blank: &Blank) -> String {
+    if c.part != Part::II {
+        return String::new();
+    }
+    super::test_procedure::serving_test(c, blank)
+        .map(|t| format!(" ({} {})", t.id, t.title))
+        .unwrap_or_default()
+}
+
+/// The values of one list item: the index of each blank in the clause and its inline.
+type ItemValues = Vec<(usize, Inline)>;
 
 /// The clause's sentence once per list item (once for a clause without lists), each blank replaced
-/// by its value as written or, for an empty blank, a placeholder naming the clause.
-fn fill_sentences(
-    stated: &Stated<'_>,
-    c: &Clause,
-    sentence: &Sentence,
-    draft: &mut Placeholders,
-) -> Vec<Vec<Piece>> {
-    // Each concrete path's list item ("item 2"), so the values of one item share a sentence.
+/// by its typeset value or, for an empty blank, a placeholder naming the clause.
+fn fill_sentences(stated: &Stated<'_>, c: &Clause, sentence: &Sentence) -> Vec<Vec<Inline>> {
     let mut items: BTreeMap<String, ItemValues> = BTreeMap::new();
     let index = |blank: &Blank| c.blanks.iter().position(|b| std::ptr::eq(b, blank));
     for f in stated.filled(&c.id) {
@@ -323,28 +366,15 @@ fn fill_sentences(
             items
                 .entry(item_suffix(&f.blank.path, &f.path))
                 .or_default()
-                .push((
-                    i,
-                    Piece {
-                        text: value_text(&f.value),
-                        kind: "value",
-                    },
-                ));
+                .push((i, Inline::value(f.blank, &f.value)));
         }
     }
     for e in stated.empty(&c.id) {
         if let Some(i) = index(e.blank) {
-            draft.0 += 1;
             items
                 .entry(item_suffix(&e.blank.path, &e.path))
                 .or_default()
-                .push((
-                    i,
-                    Piece {
-                        text: format!("[to be filled: {}, clause {}]", e.blank.name, c.id),
-                        kind: "placeholder",
-                    },
-                ));
+                .push((i, stated.placeholder(e.blank, c)));
         }
     }
     let mut keyed: Vec<(Vec<usize>, ItemValues)> = items
@@ -365,24 +395,18 @@ fn fill_sentences(
         .map(|(_, values)| {
             let mut out = Vec::new();
             write_parts(&sentence.parts, &values, &mut out);
-            out
+            merge(out)
         })
         .collect()
 }
 
-fn write_parts(parts: &[SentencePart], values: &[(usize, Piece)], out: &mut Vec<Piece>) {
+fn write_parts(parts: &[SentencePart], values: &[(usize, Inline)], out: &mut Vec<Inline>) {
     for p in parts {
         match p {
-            SentencePart::Text(t) => out.push(Piece {
-                text: t.clone(),
-                kind: "text",
-            }),
+            SentencePart::Text(t) => out.push(Inline::text(t.clone())),
             SentencePart::Blank(i) => match values.iter().find(|(j, _)| j == i) {
                 Some((_, v)) => out.push(v.clone()),
-                None => out.push(Piece {
-                    text: "(not stated)".to_owned(),
-                    kind: "text",
-                }),
+                None => out.push(Inline::text("(not stated)")),
             },
             SentencePart::Optional(group) => {
                 let any = group.iter().any(
@@ -396,16 +420,29 @@ fn write_parts(parts: &[SentencePart], values: &[(usize, Piece)], out: &mut Vec<
     }
 }
 
+/// Adjacent text pieces as one.
+fn merge(inlines: Vec<Inline>) -> Vec<Inline> {
+    let mut out: Vec<Inline> = Vec::new();
+    for i in inlines {
+        match (out.last_mut(), i) {
+            (Some(Inline::Text(a)), Inline::Text(b)) => a.push_str(&b),
+            (_, other) => out.push(other),
+        }
+    }
+    out
+}
+
+fn capital(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().chain(c).collect(),
+        None => String::new(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn lettered_items_print_their_letter_after_the_clause() {
-        assert_eq!(number("5.3.3.1.2.a"), "5.3.3.1.2 a)");
-        assert_eq!(number("5.3.1"), "5.3.1");
-        assert_eq!(number("12"), "12");
-    }
 
     #[test]
     fn list_items_are_numbered_from_one() {
@@ -414,5 +451,30 @@ mod tests {
             ", item 2"
         );
         assert_eq!(item_suffix("a.b", "a.b"), "");
+    }
+
+    fn bare(id: &str) -> model::Clause {
+        model::Clause {
+            id: id.into(),
+            number: id.into(),
+            title: String::new(),
+            anchor: String::new(),
+            applicable: true,
+            blocks: Vec::new(),
+            children: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn clauses_nest_below_the_clause_that_encloses_them() {
+        let t = nest(["5", "5.3", "5.3.1", "5.3.10", "6"].map(bare).to_vec());
+        assert_eq!(t.len(), 2);
+        assert_eq!(t[0].children[0].id, "5.3");
+        let ids: Vec<&str> = t[0].children[0]
+            .children
+            .iter()
+            .map(|c| c.id.as_str())
+            .collect();
+        assert_eq!(ids, ["5.3.1", "5.3.10"]);
     }
 }

@@ -1,36 +1,16 @@
-//! The minijinja environment: the templates embedded at build time, each replaceable by a file of
-//! the same name in a `--templates` folder; strict undefined, so a template naming a value the
-//! context lacks is an error.
-//!
-//! Markdown templates escape every printed value for Markdown (the writer's text can neither form
-//! markup nor raw HTML); the HTML template escapes for HTML.
+//! The minijinja environment of the HTML page shell: the templates embedded at build time, each
+//! replaceable by a file of the same name in a `--templates` folder; strict undefined, so a
+//! template naming a value the context lacks is an error. The shell receives the page's parts
+//! already printed and escaped by `html`; any other value it prints is HTML-escaped.
 
 use std::path::Path;
 
-use minijinja::value::Serde;
-use minijinja::{AutoEscape, Environment, Error, Output, State, UndefinedBehavior, Value};
-use serde::Serialize;
+use minijinja::{Environment, UndefinedBehavior, Value};
 
 use super::RenderError;
 
 /// The embedded templates, by name.
-const EMBEDDED: [(&str, &str); 6] = [
-    (
-        "specification.md.j2",
-        include_str!("../../templates/specification.md.j2"),
-    ),
-    (
-        "test-procedure.md.j2",
-        include_str!("../../templates/test-procedure.md.j2"),
-    ),
-    (
-        "compliance-matrix.md.j2",
-        include_str!("../../templates/compliance-matrix.md.j2"),
-    ),
-    (
-        "section.md.j2",
-        include_str!("../../templates/section.md.j2"),
-    ),
+const EMBEDDED: [(&str, &str); 2] = [
     (
         "document.html.j2",
         include_str!("../../templates/document.html.j2"),
@@ -39,17 +19,7 @@ const EMBEDDED: [(&str, &str); 6] = [
 ];
 
 /// The names a `--templates` folder may override.
-pub const TEMPLATE_NAMES: [&str; 6] = [
-    EMBEDDED[0].0,
-    EMBEDDED[1].0,
-    EMBEDDED[2].0,
-    EMBEDDED[3].0,
-    EMBEDDED[4].0,
-    EMBEDDED[5].0,
-];
-
-/// The name of the Markdown auto-escape format.
-const MARKDOWN: &str = "markdown";
+pub const TEMPLATE_NAMES: [&str; 2] = [EMBEDDED[0].0, EMBEDDED[1].0];
 
 /// The environment with the embedded templates, overridden by the files of `dir`.
 pub fn environment(dir: Option<&Path>) -> Result<Environment<'static>, RenderError> {
@@ -57,8 +27,6 @@ pub fn environment(dir: Option<&Path>) -> Result<Environment<'static>, RenderErr
     env.set_undefined_behavior(UndefinedBehavior::Strict);
     env.set_syntax(
         minijinja::syntax::SyntaxConfig::builder()
-            .trim_blocks(true)
-            .lstrip_blocks(true)
             .keep_trailing_newline(true)
             .build()
             .map_err(|source| RenderError::Template {
@@ -66,14 +34,6 @@ pub fn environment(dir: Option<&Path>) -> Result<Environment<'static>, RenderErr
                 source,
             })?,
     );
-    env.set_auto_escape_callback(|name| {
-        if name.ends_with(".md.j2") {
-            AutoEscape::Custom(MARKDOWN.into())
-        } else {
-            minijinja::default_auto_escape_callback(name)
-        }
-    });
-    env.set_formatter(format_value);
     for (name, embedded) in EMBEDDED {
         let source = match dir.map(|d| d.join(name)).filter(|p| p.is_file()) {
             Some(path) => std::fs::read_to_string(&path)
@@ -89,19 +49,15 @@ pub fn environment(dir: Option<&Path>) -> Result<Environment<'static>, RenderErr
     Ok(env)
 }
 
-/// Renders a template with a serde context.
-pub fn render<C: Serialize>(
-    env: &Environment<'_>,
-    name: &str,
-    ctx: &C,
-) -> Result<String, RenderError> {
+/// Renders a template with its context (safe strings stay unescaped).
+pub fn render(env: &Environment<'_>, name: &str, ctx: Value) -> Result<String, RenderError> {
     let err = |source| RenderError::Template {
         name: name.to_owned(),
         source,
     };
     env.get_template(name)
         .map_err(err)?
-        .render(Value::from(Serde(ctx)))
+        .render(ctx)
         .map_err(err)
 }
 
@@ -115,46 +71,9 @@ pub fn source(env: &Environment<'_>, name: &str) -> Result<String, RenderError> 
         })
 }
 
-fn format_value(out: &mut Output, state: &mut State, value: &Value) -> Result<(), Error> {
-    if matches!(state.auto_escape(), AutoEscape::Custom(n) if n == MARKDOWN) && !value.is_safe() {
-        let text = value.to_string();
-        return write!(out, "{}", escape_markdown(&text)).map_err(Error::from);
-    }
-    minijinja::escape_formatter(out, state, value)
-}
-
-/// Escapes text for Markdown: every character that could start emphasis, a link, code, a table
-/// cell, an entity or raw HTML gets a backslash (CommonMark 2.4); line breaks become spaces so a
-/// value stays inside its list item or table cell.
-pub fn escape_markdown(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for ch in text.chars() {
-        match ch {
-            '\\' | '`' | '*' | '_' | '[' | ']' | '<' | '>' | '|' | '#' | '~' | '&' | '!' | '{'
-            | '}' => {
-                out.push('\\');
-                out.push(ch);
-            }
-            '\n' | '\r' => out.push(' '),
-            _ => out.push(ch),
-        }
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn markdown_escape_neutralizes_markup() {
-        assert_eq!(
-            escape_markdown("<script>a*b</script>"),
-            "\\<script\\>a\\*b\\</script\\>"
-        );
-        assert_eq!(escape_markdown("0.30 deg/s"), "0.30 deg/s");
-        assert_eq!(escape_markdown("a\nb"), "a b");
-    }
 
     #[test]
     fn a_missing_value_is_an_error() {

@@ -1,42 +1,15 @@
-//! The context of `test-procedure.md`: Part II (clauses 9 to 12) for the procedures the document
-//! includes, with every "requirements of clause ___" reference computed from the trace.
+//! The test procedure (Part II, clauses 9 to 12) as a document tree: the procedures of the tests
+//! the document includes, with every "clause ___" reference filled with what it asks for, and the
+//! tests the writer added.
 
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
-use serde::Serialize;
-
-use super::sections::{self, DocumentInfo, Item, Placeholders, Section, Stated};
-use super::specification::TestRow;
-use crate::spec::{Spec, is_computed};
+use super::model::{self, Block, Document, Inline, Kind, Row, Table};
+use super::sections::{self, Stated};
+use super::specification::{self, TestRow};
+use super::{control, writer_text};
 use crate::standard::{Blank, Clause, Part, catalog, parent_id};
-use crate::trace::{Status, TraceEntry};
-
-/// Everything `test-procedure.md.j2` prints.
-#[derive(Debug, Serialize)]
-pub struct Context {
-    /// The document's identification.
-    pub doc: DocumentInfo,
-    /// Clauses 9 to 12 that apply to the document.
-    pub sections: Vec<Section>,
-    /// Writer-added tests with their procedure text.
-    pub added_tests: Vec<AddedTestRow>,
-    /// The included tests (6.6 and writer-added), for the overview table.
-    pub tests: Vec<TestRow>,
-}
-
-/// A writer-added test.
-#[derive(Debug, Serialize)]
-pub struct AddedTestRow {
-    /// The writer's id.
-    pub id: String,
-    /// The writer's title.
-    pub title: String,
-    /// The writer's procedure text.
-    pub procedure: String,
-    /// The requirements it verifies, from the trace.
-    pub verifies: Vec<String>,
-}
 
 /// The 6.6 test methods that a clause-12 clause serves: those of the nearest clause (itself or an
 /// enclosing one) that carries out a test method.
@@ -86,82 +59,11 @@ pub fn serving_test(clause: &Clause, blank: &Blank) -> Option<&'static Clause> {
         .max_by_key(|t| t.path.as_deref().map_or(0, str::len))
 }
 
-/// The verified requirements, in matrix order, of the given test methods (those the document
-/// includes).
-fn verified_by(spec: &Spec, trace: &[TraceEntry], tests: &[&Clause]) -> Vec<String> {
-    let included: Vec<&str> = tests
-        .iter()
-        .filter(|t| spec.includes(&t.id))
-        .map(|t| t.id.as_str())
-        .collect();
-    trace
-        .iter()
-        .filter(|e| e.status == Status::Verified)
-        .filter(|e| e.tests.iter().any(|t| included.contains(&t.as_str())))
-        .map(|e| e.requirement.clone())
-        .collect()
-}
-
-/// The verified requirements, in matrix order, of the included test methods a clause serves.
-pub fn references(spec: &Spec, trace: &[TraceEntry], clause: &str) -> Vec<String> {
-    verified_by(spec, trace, &owners(clause))
-}
-
-/// The computed "requirements of clause ___" items of a clause-12 clause: one per computed blank,
-/// listing what the trace says the test method of that blank verifies. A blank held by one method
-/// of several (the 12.17 outline) names that method and lists only its requirements, and is left
-/// out when the document does not include the method.
-fn computed_items(spec: &Spec, trace: &[TraceEntry], c: &Clause) -> Vec<Item> {
-    let mut shared: Option<Vec<String>> = None;
-    let mut items = Vec::new();
-    for b in c.blanks.iter().filter(|b| is_computed(c, b)) {
-        let (name, refs) = match serving_test(c, b) {
-            Some(t) if !spec.includes(&t.id) => continue,
-            Some(t) => (
-                format!("{} ({} {})", b.name, t.id, t.title),
-                verified_by(spec, trace, &[t]),
-            ),
-            None => (
-                b.name.clone(),
-                shared
-                    .get_or_insert_with(|| references(spec, trace, &c.id))
-                    .clone(),
-            ),
-        };
-        items.push(Item {
-            name,
-            value: if refs.is_empty() {
-                "no stated requirement".to_owned()
-            } else {
-                clause_list(&refs)
-            },
-            filled: !refs.is_empty(),
-            computed: true,
-        });
-    }
-    items
-}
-
-/// "clause 5.3.1" or "clauses 5.3.1, 5.3.2".
-fn clause_list(ids: &[String]) -> String {
-    let numbers: Vec<String> = ids.iter().map(|i| sections::number(i)).collect();
-    match numbers.len() {
-        1 => format!("clause {}", numbers[0]),
-        _ => format!("clauses {}", numbers.join(", ")),
-    }
-}
-
-/// Builds the context of the test procedure.
-pub fn context(
-    stated: &Stated<'_>,
-    trace: &[TraceEntry],
-    tests: Vec<TestRow>,
-    doc: &DocumentInfo,
-    draft: &mut Placeholders,
-) -> Context {
+/// Builds the test procedure.
+pub fn document(stated: &Stated<'_>, tests: &[TestRow], draft: bool) -> Document {
     let spec = stated.spec();
     let included = |c: &Clause| owners(&c.id).iter().any(|t| spec.includes(&t.id));
-    let sections = sections::sections(
+    let mut clauses = sections::tree(
         stated,
         |c| {
             c.part == Part::II
@@ -169,28 +71,108 @@ pub fn context(
                     || stated.states(c)
                     || (c.id.starts_with("12.") && included(c)))
         },
-        |c| computed_items(spec, trace, c),
-        draft,
+        |c| extra(stated, tests, c),
     );
-    let added_tests = spec
+    if !spec.additions.tests.is_empty() {
+        clauses.push(writer_tests(stated, tests));
+    }
+    Document {
+        kind: Kind::TestProcedure,
+        title: format!("{}: test procedure", specification::title(spec)),
+        control: control::control(spec, "Part II", None),
+        draft,
+        landscape: false,
+        clauses,
+    }
+}
+
+fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
+    let mut out = Vec::new();
+    if c.id == "10" {
+        out.push(Block::words(
+            "The tests of this procedure and the requirements each one verifies:",
+        ));
+        out.push(Block::Table(Table {
+            header: vec![
+                "Test method".into(),
+                "Title".into(),
+                "Procedure".into(),
+                "Classes".into(),
+                "Verifies".into(),
+            ],
+            rows: tests
+                .iter()
+                .map(|t| Row {
+                    anchor: None,
+                    cells: vec![
+                        vec![Inline::Ref(t.reference())],
+                        vec![Inline::text(t.title.clone())],
+                        match &t.procedure {
+                            Some(p) => vec![Inline::Ref(model::clause_ref(p))],
+                            None => vec![Inline::text("writer-added")],
+                        },
+                        vec![Inline::text(
+                            t.classes
+                                .iter()
+                                .map(|c| specification::class_title(c))
+                                .collect::<Vec<_>>()
+                                .join(", "),
+                        )],
+                        specification::refs(&t.verifies),
+                    ],
+                })
+                .collect(),
+        }));
+    }
+    out.extend(specification::project_parameters(stated, &c.id));
+    out
+}
+
+/// The tests the writer added, each with its procedure and the requirements it verifies.
+fn writer_tests(stated: &Stated<'_>, tests: &[TestRow]) -> model::Clause {
+    let spec = stated.spec();
+    let children = spec
         .additions
         .tests
         .iter()
-        .map(|t| AddedTestRow {
-            id: t.id.clone(),
-            title: t.title.clone(),
-            procedure: t.procedure.clone(),
-            verifies: tests
+        .map(|t| {
+            let verifies = tests
                 .iter()
-                .find(|r| r.id == t.id)
+                .find(|r| r.id == t.id && r.procedure.is_none())
                 .map(|r| r.verifies.clone())
-                .unwrap_or_default(),
+                .unwrap_or_default();
+            let mut blocks = vec![Block::Writer {
+                field: "procedure".to_owned(),
+                blocks: writer_text::blocks(&t.procedure),
+            }];
+            let mut judged = vec![Inline::text("The results shall meet the requirements of ")];
+            if verifies.is_empty() {
+                judged = vec![Inline::text(
+                    "This test verifies no requirement that this specification states",
+                )];
+            } else {
+                judged.extend(specification::refs(&verifies));
+            }
+            judged.push(Inline::text("."));
+            blocks.push(Block::paragraph(judged));
+            model::Clause {
+                id: t.id.clone(),
+                number: t.id.clone(),
+                title: t.title.clone(),
+                anchor: model::anchor(&t.id),
+                applicable: true,
+                blocks,
+                children: Vec::new(),
+            }
         })
         .collect();
-    Context {
-        doc: doc.clone(),
-        sections,
-        added_tests,
-        tests,
+    model::Clause {
+        id: "12.added".to_owned(),
+        number: String::new(),
+        title: "Tests added by the writer".to_owned(),
+        anchor: "tests-added".to_owned(),
+        applicable: true,
+        blocks: Vec::new(),
+        children,
     }
 }

@@ -267,6 +267,7 @@ impl Binder {
     ) -> Scope {
         let mut applicable = !scope.not_applicable;
         let mut reason = None;
+        let mut remarks = None;
         let mut verifies = Vec::new();
         let mut classes_here = None;
         if let Value::Map(entries) = &node.value {
@@ -290,7 +291,7 @@ impl Binder {
                     },
                     "reason" | "remarks" => match &v.value {
                         Value::String(s) if k.name == "reason" => reason = Some(s.clone()),
-                        Value::String(_) => {}
+                        Value::String(s) => remarks = Some(s.clone()),
                         other => self.diagnostics.push(
                             Diagnostic::error(
                                 "schema/wrong-type",
@@ -355,6 +356,7 @@ impl Binder {
                 location: key.location,
                 applicable,
                 reason,
+                remarks,
                 classes: if is_test {
                     scope.classes.clone()
                 } else {

@@ -58,6 +58,8 @@ pub struct ClauseNode {
     pub applicable: bool,
     /// The writer's reason for not applying it.
     pub reason: Option<String>,
+    /// The writer's remarks on the clause, printed in the clause's section.
+    pub remarks: Option<String>,
     /// Test classes the writer gave on this node (tests only), with their locations.
     pub classes: Vec<(String, Location)>,
     /// Extra requirements this test verifies (`verifies:` on a standard test node).
@@ -107,9 +109,18 @@ pub struct EmptyBlank {
 
 impl EmptyBlank {
     /// Whether leaving this blank empty is allowed even in a release: the project parameters under
-    /// `project` (the standard asks for none of them; each only serves the checks that need it).
+    /// `project` (the standard asks for none of them; each only serves the checks that need it)
+    /// and the optional document control (revision record, approvals, markings).
     pub fn is_optional(&self) -> bool {
-        self.clause.part == crate::standard::Part::Project && self.path.starts_with("project.")
+        self.clause.part == crate::standard::Part::Project
+            && (self.path.starts_with("project.")
+                || [
+                    "document.revisions.",
+                    "document.approvals.",
+                    "document.markings.",
+                ]
+                .iter()
+                .any(|p| self.path.starts_with(p)))
     }
 }
 

@@ -10,8 +10,8 @@ use serde::Deserialize;
 use crate::quantity::{Dimension, Unit, UnitError};
 
 use super::{
-    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, Sentence,
-    SentencePart, TestClass, TraceLink, parent_id,
+    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, Reference,
+    ReferenceTarget, ReferenceTo, Sentence, SentencePart, TestClass, TraceLink, parent_id,
 };
 
 /// Keys the specification loader handles on every clause node; no blank may use them.
@@ -27,6 +27,7 @@ const ANNEX_C: (&str, &str) = ("annex_c.yaml", include_str!("data/annex_c.yaml")
 const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
 const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
 const TRACE: (&str, &str) = ("trace.yaml", include_str!("data/trace.yaml"));
+const REFERENCES: (&str, &str) = ("references.yaml", include_str!("data/references.yaml"));
 
 /// A defect of the catalog data.
 #[derive(Debug, Clone, PartialEq)]
@@ -236,7 +237,7 @@ fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, 
 
 /// Parses and checks the embedded data.
 pub fn embedded() -> Result<Catalog, DataError> {
-    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE)
+    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE, REFERENCES)
 }
 
 /// Parses and checks catalog data given as (file name, text) pairs.
@@ -246,6 +247,7 @@ fn from_sources(
     lists: (&str, &str),
     notes: (&str, &str),
     trace: (&str, &str),
+    references: (&str, &str),
 ) -> Result<Catalog, DataError> {
     let mut raw = Vec::new();
     for &file in clause_files {
@@ -255,7 +257,123 @@ fn from_sources(
     let lists: ListsFile = parse(lists)?;
     let notes: NotesFile = parse(notes)?;
     let trace: TraceFile = parse(trace)?;
-    build(raw, annex.rows, lists, notes.notes, trace.links)
+    let references: ReferencesFile = parse(references)?;
+    let mut catalog = build(raw, annex.rows, lists, notes.notes, trace.links)?;
+    attach_references(&mut catalog, references.references)?;
+    Ok(catalog)
+}
+
+/// `references.yaml`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ReferencesFile {
+    references: Vec<RawReference>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawReference {
+    clause: String,
+    key: String,
+    target: ReferenceTarget,
+    refers_to: Vec<RawReferenceTo>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawReferenceTo {
+    Clause(String),
+    Item {
+        clause: String,
+        item: String,
+        keys: Vec<String>,
+    },
+}
+
+/// Puts each entry of `references.yaml` on its blank: every Part II clause-reference blank needs
+/// exactly one, naming clauses the catalog has.
+fn attach_references(catalog: &mut Catalog, raw: Vec<RawReference>) -> Result<(), DataError> {
+    let mut by_blank: BTreeMap<(String, String), Reference> = BTreeMap::new();
+    for r in raw {
+        let refers_to: Vec<ReferenceTo> = r
+            .refers_to
+            .into_iter()
+            .map(|t| match t {
+                RawReferenceTo::Clause(clause) => ReferenceTo {
+                    clause,
+                    item: String::new(),
+                    keys: Vec::new(),
+                },
+                RawReferenceTo::Item { clause, item, keys } => ReferenceTo { clause, item, keys },
+            })
+            .collect();
+        for t in &refers_to {
+            if catalog.clause(&t.clause).is_none() {
+                return Err(DataError::BadReference {
+                    id: r.clause.clone(),
+                    reference: t.clause.clone(),
+                    reason: "references.yaml names a clause the catalog does not have".into(),
+                });
+            }
+        }
+        let key = (r.clause.clone(), r.key.clone());
+        let reference = Reference {
+            target: r.target,
+            refers_to,
+        };
+        if by_blank.insert(key, reference).is_some() {
+            return Err(DataError::BadReference {
+                id: r.clause,
+                reference: r.key,
+                reason: "references.yaml lists the blank twice".into(),
+            });
+        }
+    }
+    let mut used: BTreeSet<(String, String)> = BTreeSet::new();
+    for c in &mut catalog.clauses {
+        if c.part != Part::II {
+            continue;
+        }
+        let holders: Vec<String> = c
+            .blanks
+            .iter()
+            .filter(|b| b.kind == BlankKind::ClauseReference)
+            .map(|b| b.path.clone())
+            .collect();
+        for b in c
+            .blanks
+            .iter_mut()
+            .filter(|b| b.kind == BlankKind::ClauseReference)
+        {
+            let found = by_blank
+                .iter()
+                .find(|((id, key), _)| *id == c.id && b.path.ends_with(&format!(".{key}")));
+            match found {
+                Some((k, r)) => {
+                    b.refers = Some(r.clone());
+                    used.insert(k.clone());
+                }
+                None => {
+                    return Err(DataError::BadReference {
+                        id: c.id.clone(),
+                        reference: b.path.clone(),
+                        reason: format!(
+                            "references.yaml does not say what this clause reference refers to (blanks: {})",
+                            holders.join(", ")
+                        ),
+                    });
+                }
+            }
+        }
+    }
+    if let Some(((id, key), _)) = by_blank.iter().find(|(k, _)| !used.contains(*k)) {
+        return Err(DataError::BadReference {
+            id: id.clone(),
+            reference: key.clone(),
+            reason: "references.yaml names a blank the clause does not have".into(),
+        });
+    }
+    Ok(())
 }
 
 fn part_of(id: &str) -> Part {
@@ -543,6 +661,7 @@ fn build(
                     open_choice: b.open_choice,
                     path,
                     dimensions: dimensions.clone(),
+                    refers: None,
                 });
             }
         }
@@ -821,6 +940,10 @@ mod tests {
             ("l.yaml", LISTS),
             ("n.yaml", NOTES),
             ("t.yaml", "links: []"),
+            (
+                "r.yaml",
+                "references: [{clause: \"12.1\", key: results.requirement, target: judged-requirement, refers_to: [\"5.1\"]}]",
+            ),
         )
     }
 
@@ -939,6 +1062,7 @@ mod sentence_tests {
             ("l.yaml", LISTS),
             ("n.yaml", "notes: []\n"),
             ("t.yaml", "links: []"),
+            ("r.yaml", "references: []"),
         )
     }
 

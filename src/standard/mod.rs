@@ -146,6 +146,82 @@ pub struct Blank {
     /// Serialized as their names ("angular rate").
     #[serde(serialize_with = "dimension_names", skip_deserializing)]
     pub dimensions: Vec<Dimension>,
+    /// Part II clause references only: what the blank refers to (`references.yaml`), which the
+    /// renderer fills from the document.
+    #[serde(skip_serializing_if = "Option::is_none", skip_deserializing)]
+    pub refers: Option<Reference>,
+}
+
+/// What a "clause ___" blank of a Part II procedure refers to.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Reference {
+    /// The kind of clause the blank asks for.
+    pub target: ReferenceTarget,
+    /// The clauses that are that target; empty for [`ReferenceTarget::EnvironmentRequirement`],
+    /// which takes the Annex C rows of each environmental test method the outline serves.
+    pub refers_to: Vec<ReferenceTo>,
+}
+
+/// The kind of clause a clause-reference blank asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReferenceTarget {
+    /// The requirement a results subclause judges.
+    JudgedRequirement,
+    /// The requirement of the environment a 12.17 test applies (its Annex C rows).
+    EnvironmentRequirement,
+    /// Where the temperature of a test is stated.
+    TestTemperature,
+    /// Where the impedances to be measured are listed.
+    Impedances,
+    /// Where the power to apply is stated.
+    AppliedPower,
+    /// Where the input reference axis is defined.
+    IraDefinition,
+    /// Where the input rate limits are stated.
+    InputRateLimits,
+    /// Where the conditions between repeated runs are stated.
+    RepetitionConditions,
+    /// Where the operating environmental limits are stated.
+    OperatingLimits,
+    /// Where the power interrupt time is stated.
+    InterruptTime,
+    /// Where the on-off cycles of a life or reliability test are stated.
+    OnOffCycles,
+    /// Where the operating life that ends a life test is stated.
+    LifeCompletion,
+}
+
+/// One clause a reference names: a catalog clause, or a lettered item of one ("5.3.3.1.1 b)")
+/// that is stated when one of its `keys` is filled.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct ReferenceTo {
+    /// The catalog clause.
+    pub clause: String,
+    /// The item letter within it, empty for the whole clause.
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub item: String,
+    /// The blank keys (relative to the clause's node) that state the item; empty: any blank or
+    /// the clause's own node.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub keys: Vec<String>,
+}
+
+impl ReferenceTo {
+    /// The clause as printed: "5.3.2", "5.3.3.1.1 b)", "5.3.3.2 a)".
+    pub fn number(&self) -> String {
+        let base = match self.clause.rsplit_once('.') {
+            Some((head, l)) if l.len() == 1 && l.as_bytes()[0].is_ascii_lowercase() => {
+                format!("{head} {l})")
+            }
+            _ => self.clause.clone(),
+        };
+        if self.item.is_empty() {
+            base
+        } else {
+            format!("{base} {})", self.item)
+        }
+    }
 }
 
 fn dimension_names<S: Serializer>(d: &[Dimension], s: S) -> Result<S::Ok, S::Error> {

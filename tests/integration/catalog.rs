@@ -501,7 +501,15 @@ fn project_part_is_marked_and_separate() {
     for c in &project {
         assert!(c.id.starts_with("X."), "{}", c.id);
         assert_eq!(c.role, ClauseRole::Project);
-        assert_eq!(c.blanks.len(), 1, "{}", c.id);
+        // One blank each, but the document control: the revision record, approvals, markings.
+        let control = [
+            "X.document.revisions",
+            "X.document.approvals",
+            "X.document.markings",
+        ];
+        if !control.contains(&c.id.as_str()) {
+            assert_eq!(c.blanks.len(), 1, "{}", c.id);
+        }
     }
     for c in cat.clauses.iter().filter(|c| c.part != Part::Project) {
         assert!(!c.id.starts_with("X."), "{}", c.id);

@@ -18,6 +18,7 @@ mod new_template;
 mod quantity;
 mod readme;
 mod render;
+mod render_documents;
 mod resonator_cli;
 mod resonator_envelope;
 mod resonator_hard_cases;

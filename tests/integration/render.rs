@@ -1,7 +1,8 @@
-//! `cvgspec render`: every filled value appears, with its unit, in its own clause's section; every
-//! included procedure appears in the test procedure with the clause references the trace gives; the
-//! CSV rows are the trace; HTML is well formed, escaped and deterministic; empty blanks are refused
-//! unless `--draft`.
+//! `cvgspec render`: every filled value appears, typeset, in its own clause's section; every
+//! included procedure appears in the test procedure; the CSV rows are the trace; HTML is well
+//! formed, escaped and deterministic; empty blanks are refused unless `--draft`. The findings of
+//! the documents issue (writer text, references, the matrix, typesetting, document control) are
+//! tested in `render_documents`.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -9,7 +10,7 @@ use std::path::Path;
 use super::common;
 
 use cvgspec::check::{self, Options};
-use cvgspec::standard::{Blank, BlankKind, Clause, catalog};
+use cvgspec::standard::{Blank, BlankKind, Clause};
 use cvgspec::template::{self, Choices};
 
 /// A valid value of the blank's kind; numbers written with trailing zeros ("0.30") so a float
@@ -42,7 +43,7 @@ fn valid(c: &Clause, b: &Blank) -> Option<String> {
 }
 
 /// A filled specification written by `cvgspec new` and the filler, into `dir`.
-fn filled_spec(dir: &Path) -> String {
+pub(super) fn filled_spec(dir: &Path) -> String {
     let choices = Choices {
         mode: Some("force-rebalance".into()),
         output: Some("digital".into()),
@@ -53,7 +54,7 @@ fn filled_spec(dir: &Path) -> String {
     path.to_string_lossy().into_owned()
 }
 
-fn render_into(spec: &str, out: &Path, extra: &[&str]) -> common::Run {
+pub(super) fn render_into(spec: &str, out: &Path, extra: &[&str]) -> common::Run {
     let o = out.to_string_lossy().into_owned();
     let mut args = vec!["render", spec, "--out", &o];
     args.extend_from_slice(extra);
@@ -71,7 +72,7 @@ const FILES: [&str; 7] = [
 ];
 
 /// The Markdown split at its headings: the clause number of each heading → its text.
-fn clause_sections(md: &str) -> BTreeMap<String, String> {
+pub(super) fn clause_sections(md: &str) -> BTreeMap<String, String> {
     let mut out: BTreeMap<String, String> = BTreeMap::new();
     let mut current = String::new();
     for line in md.lines() {
@@ -94,7 +95,7 @@ fn clause_sections(md: &str) -> BTreeMap<String, String> {
 }
 
 /// Undoes the Markdown backslash escapes of a printed value.
-fn unescape(s: &str) -> String {
+pub(super) fn unescape(s: &str) -> String {
     let mut out = String::new();
     let mut chars = s.chars();
     while let Some(c) = chars.next() {
@@ -125,14 +126,6 @@ fn every_filled_value_appears_in_its_own_clause() {
     let dir = tempfile::tempdir().unwrap();
     for spec in specs(dir.path()) {
         values_in_sections(&spec, &dir.path().join("values"));
-    }
-}
-
-#[test]
-fn procedures_and_their_clause_references_follow_the_trace() {
-    let dir = tempfile::tempdir().unwrap();
-    for spec in specs(dir.path()) {
-        references_follow_trace(&spec, &dir.path().join("refs"));
     }
 }
 
@@ -181,29 +174,86 @@ fn values_in_sections(spec: &str, out: &Path) {
     let spec_sections = clause_sections(&spec_md);
     let proc_sections = clause_sections(&proc_md);
     let mut checked = 0;
+    let output = s.text_at("gyro.output").unwrap_or_default().to_owned();
     for f in &s.values {
-        let sections = match f.clause.part {
-            cvgspec::standard::Part::II => &proc_sections,
-            _ => &spec_sections,
+        // A project parameter ("X.<clause>.<name>") prints inside the clause it serves; the
+        // document's own (title, revision, control) and the mode and output in the identification.
+        let id = match f.clause.id.strip_prefix("X.") {
+            Some(rest) => {
+                let serves = rest.rsplit_once('.').map_or("", |(c, _)| c);
+                if f.clause.id == "X.5.5.6.output_swing" && output == "digital"
+                    || f.clause.id == "X.5.5.6.word_length" && output == "analog"
+                {
+                    continue;
+                }
+                serves.to_owned()
+            }
+            None => f.clause.id.clone(),
         };
-        let text = sections
-            .get(&f.clause.id)
-            .unwrap_or_else(|| panic!("clause {} has a section", f.clause.id));
-        let value = match &f.value {
-            cvgspec::spec::BlankValue::Quantity(q) => q.to_string(),
-            cvgspec::spec::BlankValue::Range(r) => r.to_string(),
-            cvgspec::spec::BlankValue::Tolerance(t) => t.to_string(),
-            cvgspec::spec::BlankValue::Statistic(x) => x.to_string(),
-            cvgspec::spec::BlankValue::Number(_, t) | cvgspec::spec::BlankValue::Text(t) => {
-                t.clone()
+        let part_two = id
+            .split('.')
+            .next()
+            .and_then(|n| n.parse::<u32>().ok())
+            .is_some_and(|n| n >= 9);
+        let sections = if part_two {
+            &proc_sections
+        } else {
+            &spec_sections
+        };
+        let whole = spec_md.clone();
+        let text = if id == "document" || id == "5.1" && f.clause.id.starts_with("X.") {
+            &whole
+        } else {
+            sections
+                .get(&id)
+                .unwrap_or_else(|| panic!("clause {id} has a section"))
+        };
+        // The number as written, its sign aside (the documents print a true minus sign), or the
+        // writer's text; a choice prints as words, its words appear.
+        let digits = |t: &str| t.trim_start_matches(['-', '+']).to_owned();
+        let mantissa =
+            |n: &cvgspec::quantity::Number| digits(n.text.split(['e', 'E']).next().unwrap_or(""));
+        let expected: Vec<String> = match &f.value {
+            cvgspec::spec::BlankValue::Quantity(q) => vec![mantissa(&q.number)],
+            cvgspec::spec::BlankValue::Range(r) => {
+                vec![mantissa(&r.low.number), mantissa(&r.high.number)]
+            }
+            cvgspec::spec::BlankValue::Tolerance(t) => {
+                vec![mantissa(&t.nominal.number), mantissa(&t.plus.number)]
+            }
+            cvgspec::spec::BlankValue::Statistic(_) => Vec::new(),
+            cvgspec::spec::BlankValue::Number(_, t) => vec![digits(t)],
+            // Choices print as words; the three that typeset symbols, as written here by hand.
+            cvgspec::spec::BlankValue::Text(t) if f.blank.kind == BlankKind::Choice => {
+                match t.as_str() {
+                    "plus-minus" => vec!["±".to_owned()],
+                    "minus-3-db-gain" => vec!["−3 db gain".to_owned()],
+                    "minus-90-deg-phase" => vec!["−90° phase".to_owned()],
+                    _ => t
+                        .split('-')
+                        .filter(|w| w.len() > 3)
+                        .map(str::to_owned)
+                        .collect(),
+                }
+            }
+            cvgspec::spec::BlankValue::Text(t) => {
+                vec![t.split_whitespace().collect::<Vec<_>>().join(" ")]
             }
         };
-        assert!(
-            text.contains(&value),
-            "{} {}: `{value}` not in its section:\n{text}",
-            f.clause.id,
-            f.blank.name
-        );
+        let flat = text.split_whitespace().collect::<Vec<_>>().join(" ");
+        let flat = if f.blank.kind == BlankKind::Choice {
+            flat.to_lowercase()
+        } else {
+            flat
+        };
+        for value in expected {
+            assert!(
+                flat.contains(&value),
+                "{} {}: `{value}` not in its section:\n{text}",
+                f.clause.id,
+                f.blank.name
+            );
+        }
         checked += 1;
     }
     assert!(
@@ -211,168 +261,6 @@ fn values_in_sections(spec: &str, out: &Path) {
         "the filled template has many values ({checked})"
     );
     assert!(!spec_md.contains("0.30000000000000004"));
-}
-
-fn references_follow_trace(spec: &str, out: &Path) {
-    let spec = spec.to_owned();
-    assert_eq!(render_into(&spec, out, &[]).code, 0);
-    let bytes = std::fs::read(&spec).unwrap();
-    let report = check::check(&spec, &bytes, Options::default());
-    let loaded = cvgspec::spec::load(&spec, &bytes, Default::default());
-    let s = loaded.spec.unwrap();
-    let proc_md = unescape(&std::fs::read_to_string(out.join("test-procedure.md")).unwrap());
-    let sections = clause_sections(&proc_md);
-    let cat = catalog();
-    // The test methods a clause-12 clause serves: those of its nearest enclosing procedure.
-    let owners = |id: &str| -> Vec<&str> {
-        let mut cur = Some(id);
-        while let Some(c) = cur {
-            let t: Vec<&str> = cat
-                .clauses
-                .iter()
-                .filter(|t| t.procedure.as_deref() == Some(c))
-                .map(|t| t.id.as_str())
-                .collect();
-            if !t.is_empty() {
-                return t;
-            }
-            cur = cvgspec::standard::parent_id(c);
-        }
-        Vec::new()
-    };
-    let mut references = 0;
-    for node in s.clauses.values().filter(|n| n.applicable) {
-        let Some(p) = node.clause.procedure.as_deref() else {
-            continue;
-        };
-        assert!(
-            sections.contains_key(p),
-            "procedure {p} of {} shown",
-            node.clause.id
-        );
-    }
-    let verified = |tests: &[&str]| -> Vec<&str> {
-        report
-            .trace
-            .iter()
-            .filter(|e| e.status == cvgspec::trace::Status::Verified)
-            .filter(|e| e.tests.iter().any(|t| tests.contains(&t.as_str())))
-            .map(|e| e.requirement.as_str())
-            .collect()
-    };
-    // Per included test method: the requirements the results lines that speak for it list.
-    let mut listed: BTreeMap<String, Vec<String>> = BTreeMap::new();
-    for c in cat.clauses.iter().filter(|c| {
-        c.blanks.iter().any(|b| cvgspec::spec::is_computed(c, b)) && sections.contains_key(&c.id)
-    }) {
-        let included: Vec<&str> = owners(&c.id)
-            .into_iter()
-            .filter(|t| s.includes(t))
-            .collect();
-        // A clause whose results blank the data repeats under the node of each method it serves
-        // (the 12.17 outline) has one results line per included method, each naming it: the
-        // method whose node is the longest prefix of that copy's path.
-        let repeated: Vec<&Blank> = c
-            .blanks
-            .iter()
-            .filter(|b| cvgspec::spec::is_computed(c, b))
-            .filter(|b| c.blanks.iter().filter(|o| o.name == b.name).count() > 1)
-            .collect();
-        let holders: Vec<&str> = {
-            repeated
-                .iter()
-                .filter_map(|b| {
-                    owners(&c.id)
-                        .into_iter()
-                        .filter(|t| {
-                            let node = cat.clause(t).unwrap().path.clone().unwrap_or_default();
-                            b.path.starts_with(&format!("{node}."))
-                        })
-                        .max_by_key(|t| cat.clause(t).unwrap().path.as_ref().map_or(0, String::len))
-                })
-                .filter(|t| s.includes(t))
-                .collect()
-        };
-        let mut named_lines: Vec<String> = Vec::new();
-        for line in sections[&c.id]
-            .lines()
-            .filter(|l| l.contains("requirements of clause"))
-        {
-            // A line of a shared outline (12.17) names its test method: "requirement met
-            // (6.6.17.1 Temperature): …"; it lists what that method verifies, the others what
-            // every method the clause serves verifies.
-            let head = line.split(':').next().unwrap();
-            let named = head
-                .split_once(" (6.6.")
-                .map(|(_, t)| format!("6.6.{}", t.split(' ').next().unwrap()));
-            let tests: Vec<&str> = match &named {
-                Some(t) => {
-                    assert!(included.contains(&t.as_str()), "{}: {line}", c.id);
-                    named_lines.push(t.clone());
-                    vec![t.as_str()]
-                }
-                None => included.clone(),
-            };
-            let refs = line
-                .split("requirements of clause")
-                .nth(1)
-                .unwrap()
-                .trim_start_matches('s')
-                .trim()
-                .trim_end_matches('.');
-            // Printed numbers back to ids: "5.3.3.1.2 a)" is 5.3.3.1.2.a.
-            let got: Vec<String> = refs
-                .split(", ")
-                .map(|r| r.trim_end_matches(')').replace(' ', "."))
-                .collect();
-            assert_eq!(got, verified(&tests), "{}: {line}", c.id);
-            for t in &tests {
-                listed
-                    .entry((*t).to_owned())
-                    .or_default()
-                    .extend(got.iter().cloned());
-                // Each listed requirement is verified through the procedure that carries the test
-                // out (the Annex C row's procedures, or those of a trace link).
-                let procedure = &cat.clause(t).unwrap().procedure;
-                for r in &got {
-                    let e = report.trace.iter().find(|e| &e.requirement == r).unwrap();
-                    assert!(
-                        e.procedures.iter().any(|p| Some(p) == procedure.as_ref()),
-                        "{r} verified through {procedure:?} ({t})"
-                    );
-                }
-            }
-            references += 1;
-        }
-        if !holders.is_empty() {
-            assert_eq!(
-                named_lines, holders,
-                "{}: one line per included method",
-                c.id
-            );
-        }
-    }
-    // Completeness: every requirement the trace verifies by an included test method appears in
-    // the results of that method's procedure, wherever the procedure has a results reference.
-    for e in report
-        .trace
-        .iter()
-        .filter(|e| e.status == cvgspec::trace::Status::Verified)
-    {
-        for t in &e.tests {
-            if let Some(l) = listed.get(t) {
-                assert!(
-                    l.contains(&e.requirement),
-                    "{} verified by {t} is listed in its results",
-                    e.requirement
-                );
-            }
-        }
-    }
-    assert!(
-        references > 10,
-        "the filled template has many computed references ({references})"
-    );
 }
 
 fn csv_is_trace(spec: &str, out: &Path) {
@@ -388,7 +276,7 @@ fn csv_is_trace(spec: &str, out: &Path) {
     assert_eq!(lines.len() - 1, rows.len());
     for (line, row) in lines[1..].iter().zip(rows) {
         let fields = parse_csv_line(line);
-        assert_eq!(fields.len(), 8, "{line}");
+        assert_eq!(fields.len(), 12, "{line}");
         assert_eq!(fields[0], row["requirement"].as_str().unwrap());
         let list = |k: &str| -> String {
             row[k]
@@ -399,9 +287,25 @@ fn csv_is_trace(spec: &str, out: &Path) {
                 .collect::<Vec<_>>()
                 .join(" ")
         };
-        assert_eq!(fields[3], list("tests"));
-        assert_eq!(fields[4], list("procedures"));
-        assert_eq!(fields[6], row["status"].as_str().unwrap());
+        assert_eq!(fields[4], list("tests"));
+        assert_eq!(fields[5], list("procedures"));
+        // A specification assigns tests; "verified" belongs to a test report.
+        let allowed: &[&str] = match row["status"].as_str().unwrap() {
+            "verified" => &["test-assigned", "not-stated"],
+            "not-verified" => &["no-test-included", "not-stated"],
+            "no-test-method" => &["no-test-method", "not-stated"],
+            "not-applicable" => &["not-applicable"],
+            other => &[if other == "writer-added" {
+                "writer-added"
+            } else {
+                "?"
+            }],
+        };
+        assert!(allowed.contains(&fields[7].as_str()), "{line}");
+        assert!(
+            fields[9..].iter().all(String::is_empty),
+            "supplier columns empty: {line}"
+        );
     }
 }
 
@@ -554,32 +458,27 @@ fn a_template_naming_a_missing_value_is_an_error() {
     let spec = filled_spec(dir.path());
     let templates = dir.path().join("t");
     std::fs::create_dir(&templates).unwrap();
-    std::fs::write(
-        templates.join("compliance-matrix.md.j2"),
-        "{{ no_such_value }}\n",
-    )
-    .unwrap();
+    std::fs::write(templates.join("document.html.j2"), "{{ no_such_value }}\n").unwrap();
     let out = dir.path().join("out");
     let t = templates.to_string_lossy().into_owned();
     let run = render_into(&spec, &out, &["--templates", &t]);
     assert_eq!(run.code, 2);
-    assert!(
-        run.stderr.contains("compliance-matrix.md.j2"),
-        "{}",
-        run.stderr
-    );
+    assert!(run.stderr.contains("document.html.j2"), "{}", run.stderr);
     assert!(!out.join("specification.md").exists(), "no partial set");
     std::fs::write(
-        templates.join("compliance-matrix.md.j2"),
-        "# House {{ doc.number }}\n",
+        templates.join("document.html.j2"),
+        "<title>{{ title }}</title>{{ body }}\n",
     )
     .unwrap();
     assert_eq!(
-        render_into(&spec, &out, &["--templates", &t, "--format", "md"]).code,
+        render_into(&spec, &out, &["--templates", &t, "--format", "html"]).code,
         0
     );
-    let md = std::fs::read_to_string(out.join("compliance-matrix.md")).unwrap();
-    assert_eq!(md, "# House text of 9\n");
+    let html = std::fs::read_to_string(out.join("compliance-matrix.html")).unwrap();
+    assert!(
+        html.starts_with("<title>text of X.document.title: compliance matrix</title><section"),
+        "{html}"
+    );
 }
 
 /// 8.3: the specification prints the model equation form `Spec::equation_form` gives (the one check
@@ -613,8 +512,13 @@ fn model_equation_form_is_the_one_check_and_eval_use() {
         assert_eq!(run.code, 0, "{}", run.stderr);
         let md = unescape(&std::fs::read_to_string(out.join("specification.md")).unwrap());
         let section = &clause_sections(&md)["8.3"];
+        let words = if form == "whole-angle" {
+            "whole angle"
+        } else {
+            form
+        };
         assert!(
-            section.contains(&format!("takes the {form} form")),
+            section.contains(&format!("follows the {words} form")),
             "{name}: {section}"
         );
     }

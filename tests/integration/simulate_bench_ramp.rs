@@ -269,23 +269,20 @@ fn the_ramp_bench_is_reproducible() {
 /// of 0.022 deg/h): more than six σ, so no trial passes at any fraction, and 10 trials show it.
 #[test]
 fn the_examples_ramp_limits_are_charged_their_dt_times_the_swing() {
-    for (path, limit, line, charged) in [
+    for (path, limit, charged) in [
         (
             "examples/automotive-open-loop-analog.yaml",
             "1800 (deg/h)/(degC/s)",
-            180,
             "the DT limit 4 (deg/h)/degC over the 125 °C ramp at 2 degC/min alone charges 15000 (deg/h)/(degC/s) to the ramp sensitivity, 8.33 × its limit 1800 (deg/h)/(degC/s)",
         ),
         (
             "examples/navigation-hrg-whole-angle.yaml",
             "0.5 (deg/h)/(degC/s)",
-            198,
             "the DT limit 0.0002 (deg/h)/degC over the 111 °C ramp at 0.5 degC/min alone charges 2.66 (deg/h)/(degC/s) to the ramp sensitivity, 5.33 × its limit 0.5 (deg/h)/(degC/s)",
         ),
         (
             "examples/tactical-mems-digital.yaml",
             "60 (deg/h)/(degC/s)",
-            184,
             "the DT limit 0.25 (deg/h)/degC over the 125 °C ramp at 1 degC/min alone charges 1875 (deg/h)/(degC/s) to the ramp sensitivity, 31.2 × its limit 60 (deg/h)/(degC/s)",
         ),
     ] {
@@ -340,6 +337,11 @@ fn the_examples_ramp_limits_are_charged_their_dt_times_the_swing() {
         assert_eq!(d.severity, cvgspec::diagnostic::Severity::Error, "{path}");
         assert_eq!(d.clauses, CLAUSES, "{path}");
         assert!(d.message.contains(charged), "{path}: {}", d.message);
-        assert_eq!(d.location.map(|l| l.line), Some(line), "{path}");
+        // The finding points at the limit put back: the line after `temperature_ramp:`.
+        let line = restored
+            .lines()
+            .position(|l| l.trim() == "temperature_ramp:")
+            .map(|i| i + 2);
+        assert_eq!(d.location.map(|l| l.line), line, "{path}");
     }
 }

@@ -52,7 +52,7 @@ clauses:
     blanks:
       - {key: resonator_structure, name: "resonant mode structure", kind: text}
   - {id: "5.2", title: "General requirements", role: heading, key: general}
-  - {id: "5.2.1", title: "Precedence", role: requirement, key: precedence, summary: "Order of precedence of purchase agreement, this specification and other documents."}
+  - {id: "5.2.1", title: "Precedence", role: requirement, key: precedence, summary: "Order of precedence of purchase agreement, this specification and other documents.", sentence: "Where the purchase agreement, this specification and the documents it names disagree, they shall take precedence in the order stated here."}
   - {id: "5.2.2", title: "Deliverables", role: requirement, key: deliverables, summary: "What is delivered with the gyro (its measured data such as bias and scale factor)."}
   - {id: "5.2.3", title: "Other", role: requirement, key: other, summary: "Any further general requirement."}
 
@@ -105,10 +105,11 @@ clauses:
     role: requirement
     key: repeatability
     summary: Scale factor change between periods of operation under the same conditions.
-    sentence: "From one period of operation to the next under the same conditions, the scale factor shall repeat within {limit} ({statistic})."
+    sentence: "From one period of operation to the next under the same conditions, the scale factor shall repeat within {limit} ({statistic})[, the periods being separated by: {conditions}]."
     blanks:
       - {key: limit, name: "repeatability", kind: value, units: [ppm, "%"]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
+      - {key: conditions, name: "conditions between the periods of operation", kind: text}
   - id: "5.3.2.1.4"
     title: Stability
     role: requirement
@@ -167,7 +168,7 @@ clauses:
     role: requirement
     path: requirements.drift_rate.bias
     summary: Bias limit, with its long-term trend and its run-to-run repeatability.
-    sentence: "The bias shall stay within {sign} {limit}; its trend shall not exceed {trend.limit} over {trend.period}, and from run to run it shall repeat within {repeatability.limit} ({repeatability.statistic})."
+    sentence: "a) The bias shall stay within {sign}{limit}[; its trend shall not exceed {trend.limit} over {trend.period}]. b) From run to run the bias shall repeat within {repeatability.limit} ({repeatability.statistic})[, the runs being separated by: {repeatability.conditions}]."
     blanks:
       - {key: limit, name: "bias", kind: value, units: [deg/h, deg/s, rad/s]}
       - {key: sign, name: "sign of the bias limit", kind: choice, choices: [plus-minus], open_choice: true}
@@ -175,6 +176,7 @@ clauses:
       - {key: trend.period, name: "trend period", kind: value, units: [h], open_unit: true}
       - {key: repeatability.limit, name: "bias repeatability", kind: value, units: [deg/h], open_unit: true}
       - {key: repeatability.statistic, name: "repeatability statistic", kind: statistic, choices: [peak-to-peak, 1-sigma], open_choice: true}
+      - {key: repeatability.conditions, name: "conditions between the repeated runs", kind: text}
   - {id: "5.3.3.1.2", title: "Environmentally sensitive drift rate, E", role: requirement, path: requirements.drift_rate.environmental, summary: "Limits on drift rate changes caused by the environment."}
   - id: "5.3.3.1.2.a"
     title: Drift rate acceleration sensitivity, Da
@@ -273,10 +275,11 @@ clauses:
     role: requirement
     key: repeatability
     summary: Misalignment change between periods of operation or remountings.
-    sentence: "The input axis misalignment shall repeat within {limit} ({statistic})."
+    sentence: "The input axis misalignment shall repeat within {limit} ({statistic})[ between runs separated by: {conditions}]."
     blanks:
       - {key: limit, name: "misalignment repeatability", kind: value, units: [arcsec, urad]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
+      - {key: conditions, name: "conditions between the repeated runs", kind: text}
   - {id: "5.3.4.3", title: "IA alignment sensitivities", role: requirement, key: sensitivities, summary: "Misalignment changes caused by temperature, gradients, acceleration, vibration and other environments."}
   - id: "5.3.5"
     title: Operating temperature
@@ -689,12 +692,12 @@ clauses:
   - {id: "6", title: "Quality assurance provisions", role: heading, path: quality, summary: "How conformance is verified."}
   - {id: "6.1", title: "Classification of tests", role: quality-assurance, key: classification, summary: "The test classes: acceptance, qualification, reliability."}
   - {id: "6.2", title: "Acceptance tests", role: heading, key: acceptance}
-  - {id: "6.2.1", title: "Individual tests", role: quality-assurance, key: individual, summary: "Tests of 6.6 run on every gyro, their sequence and any burn-in before them."}
+  - {id: "6.2.1", title: "Individual tests", role: quality-assurance, key: individual, summary: "Tests of 6.6 run on every gyro, their sequence and any burn-in before them.", sentence: "Every gyro shall pass the following tests of 6.6, in this order:"}
   - {id: "6.2.2", title: "Sampling plans and tests", role: heading, key: sampling}
   - {id: "6.2.2.1", title: "Sampling plans", role: quality-assurance, key: plans, summary: "The sampling plan, if one is used."}
   - {id: "6.2.2.2", title: "Sample tests", role: quality-assurance, key: sample_tests, summary: "Tests of 6.6 run on the sampled gyros in addition to the individual tests."}
-  - {id: "6.2.2.3", title: "Rejection and retest", role: quality-assurance, key: rejection, summary: "What happens when a sampled gyro fails."}
-  - {id: "6.2.2.4", title: "Defects in items already accepted", role: quality-assurance, key: defects, summary: "The manufacturer's duty to advise on defects in delivered gyros."}
+  - {id: "6.2.2.3", title: "Rejection and retest", role: quality-assurance, key: rejection, summary: "What happens when a sampled gyro fails.", sentence: "When a gyro taken from a production run fails, the procuring organization shall be told at once and may refuse further items until the extent and cause of the failure are known; once the cause is corrected, every test it calls for shall be run again."}
+  - {id: "6.2.2.4", title: "Defects in items already accepted", role: quality-assurance, key: defects, summary: "The manufacturer's duty to advise on defects in delivered gyros.", sentence: "When a failure investigation shows that gyros already accepted may share the defect, the manufacturer shall tell the procuring organization which items may be affected."}
   - {id: "6.3", title: "Qualification tests", role: heading, key: qualification}
   - {id: "6.3.1", title: "Qualification test samples", role: quality-assurance, key: samples, summary: "Number of gyros submitted for qualification and how they are identified.", sentence: "{count} gyros shall be submitted for qualification, each identified as a qualification sample.", blanks: [{key: count, name: "number of sample gyros", kind: value}]}
   - {id: "6.3.2", title: "Qualification tests", role: quality-assurance, key: tests, summary: "Tests of 6.6 (or combinations) run for qualification."}

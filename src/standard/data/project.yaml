@@ -5,6 +5,31 @@ clauses:
   - {id: X.document.title, title: "Specification title", role: project, summary: "The title of the specification document, printed on every rendered page.", blanks: [{path: document.title, name: "title", kind: text}]}
   - {id: X.document.revision, title: "Specification revision", role: project, summary: "The revision letter or number of the specification document.", blanks: [{path: document.revision, name: "revision", kind: text}]}
   - {id: X.document.date, title: "Specification date", role: project, summary: "The issue date of this revision (ISO 8601, e.g. 2026-12-13); the only date the rendered documents show.", blanks: [{path: document.date, name: "date", kind: text}]}
+  - id: X.document.revisions
+    title: Revision record
+    role: project
+    summary: "The revisions of the specification, oldest first: letter, date, what changed and who approved it; the last letter is the current revision."
+    blanks:
+      - {path: document.revisions.0.letter, name: "revision letter", kind: text}
+      - {path: document.revisions.0.date, name: "revision date", kind: text}
+      - {path: document.revisions.0.description, name: "description of the change", kind: text}
+      - {path: document.revisions.0.approved_by, name: "approved by", kind: text}
+  - id: X.document.approvals
+    title: Approvals
+    role: project
+    summary: "The roles that approve the document and who holds each; the documents print an empty signature cell for each."
+    blanks:
+      - {path: document.approvals.0.role, name: "approval role", kind: text}
+      - {path: document.approvals.0.name, name: "name", kind: text}
+  - id: X.document.markings
+    title: Markings
+    role: project
+    summary: "Distribution statement, export control and proprietary notice, printed on every page of every document."
+    blanks:
+      - {path: document.markings.distribution, name: "distribution statement", kind: text}
+      - {path: document.markings.export_control, name: "export control regime", kind: choice, choices: [itar, ear, none]}
+      - {path: document.markings.export_classification, name: "USML category or ECCN", kind: text}
+      - {path: document.markings.proprietary, name: "proprietary notice", kind: text}
   - {id: X.5.1.mode, title: "Operating mode", role: project, summary: "Open-loop, force-rebalance or whole-angle operation (1.3 defines the modes; no clause asks for it).", blanks: [{path: gyro.mode, name: "operating mode", kind: choice, choices: [open-loop, force-rebalance, whole-angle]}]}
   - {id: X.5.1.output, title: "Output type", role: project, summary: "The output type that selects the 8.3 model equation form.", blanks: [{path: gyro.output, name: "output type", kind: choice, choices: [analog, digital, frequency, ratiometric, incremental-angle]}]}
   - {id: X.5.1.quality_factor, title: "Resonator quality factor", role: project, summary: "Quality factor of the sense-mode resonance (for run-down and bandwidth checks).", blanks: [{path: project.quality_factor, name: "quality factor", kind: value}]}
