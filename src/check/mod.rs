@@ -43,8 +43,23 @@ impl FileReport {
     }
 }
 
+/// Whether a finding stops `render`: without `--draft`, every error of the release check; with it,
+/// only the errors that leave the document unreadable or its trace broken (yaml/, schema/, unit/,
+/// trace/), not the analytic rules' findings about the stated values (consistency/, testability/),
+/// which a draft may still carry.
+pub fn stops_render(d: &Diagnostic, draft: bool) -> bool {
+    d.severity == Severity::Error
+        && !(draft && (d.code.starts_with("consistency/") || d.code.starts_with("testability/")))
+}
+
 /// Checks one file's bytes.
 pub fn check(path: &str, bytes: &[u8], options: Options) -> FileReport {
+    check_spec(path, bytes, options).0
+}
+
+/// Checks one file's bytes and keeps the bound specification (when the file binds), so `render`
+/// writes from the very specification the check judged, loaded once.
+pub fn check_spec(path: &str, bytes: &[u8], options: Options) -> (FileReport, Option<spec::Spec>) {
     let Loaded {
         source,
         spec,
@@ -63,10 +78,11 @@ pub fn check(path: &str, bytes: &[u8], options: Options) -> FileReport {
         }
     }
     diagnostic::sort(&mut diagnostics);
-    FileReport {
+    let report = FileReport {
         path: path.to_owned(),
         diagnostics,
         trace: trace_entries,
         source,
-    }
+    };
+    (report, spec)
 }

@@ -195,6 +195,12 @@ pub const RULES: &[Rule] = &[
         "a writer-added id used twice or equal to a clause number",
     ),
     rule(
+        "trace/invalid-id",
+        Error,
+        "5.2.3",
+        "a writer-added id that is not a letter followed by letters, digits, `.`, `_` or `-`",
+    ),
+    rule(
         "trace/unlinked-test",
         Error,
         "6.6",

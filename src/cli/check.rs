@@ -75,12 +75,14 @@ pub struct CheckArgs {
     /// Seed of the simulations (with --simulate).
     #[arg(long, default_value_t = simulate::DEFAULT_SEED, requires = "simulate")]
     seed: u64,
+    #[command(flatten)]
+    limits: super::LimitsArgs,
 }
 
 pub fn run(args: CheckArgs) -> ExitCode {
     let options = Options {
         release: args.release,
-        ..Options::default()
+        limits: args.limits.limits(),
     };
     let settings = Settings {
         trials: args.trials,

@@ -32,6 +32,8 @@ pub struct EvalArgs {
     /// single terms).
     #[arg(conflicts_with_all = ["output_type", "scale_factor", "reference_voltage"])]
     spec: Option<PathBuf>,
+    #[command(flatten)]
+    limits: super::LimitsArgs,
     /// The 8.3 coefficients: "DF=1 deg/h, epsK0=300 ppm, ThetaY=0.5 mrad, DT=0.01 deg/h/degC, …"
     /// (required without a specification).
     #[arg(long, required_unless_present = "spec")]
@@ -256,7 +258,7 @@ fn human(r: &Value) -> String {
 /// Runs `cvgspec eval`.
 pub fn run(a: EvalArgs) -> ExitCode {
     let spec = match &a.spec {
-        Some(path) => match super::simulate::load_spec(path) {
+        Some(path) => match super::simulate::load_spec(path, a.limits) {
             Ok(s) => Some(s),
             Err(code) => return code,
         },

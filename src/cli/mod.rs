@@ -17,7 +17,7 @@ mod simulate_resonator;
 use std::io::Write;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 
 /// Write, check and test Coriolis vibratory gyro specifications (IEEE Std 1431-2004).
 #[derive(Debug, Parser)]
@@ -45,6 +45,22 @@ enum Command {
     Analyze(Box<analyze::AnalyzeArgs>),
     /// Write the filled specification, the test procedure and the compliance matrix.
     Render(Box<render::RenderArgs>),
+}
+
+/// `--max-bytes`, on every command that reads a specification.
+#[derive(Clone, Copy, Debug, Args)]
+pub struct LimitsArgs {
+    /// Accept specification files up to N bytes (the node budget grows in proportion); for generated
+    /// specifications larger than the default 4 MiB.
+    #[arg(long, value_name = "N", default_value_t = crate::spec::Limits::default().max_bytes)]
+    max_bytes: usize,
+}
+
+impl LimitsArgs {
+    /// The loader's budgets for these options.
+    pub fn limits(self) -> crate::spec::Limits {
+        crate::spec::Limits::with_max_bytes(self.max_bytes)
+    }
 }
 
 /// Exit code for findings in the input (a specification error, bad data).

@@ -8,10 +8,9 @@ use clap::{Args, ValueEnum};
 use rayon::prelude::*;
 
 use super::{EXIT_FINDINGS, EXIT_USAGE};
-use crate::check::{FileReport, rules};
-use crate::diagnostic::{self, Severity};
+use crate::check;
 use crate::render::{self, Format, Options};
-use crate::{output, report, spec, trace};
+use crate::{output, report};
 
 /// A format to write.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -36,12 +35,15 @@ pub struct RenderArgs {
     /// Formats to write, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "md,html,csv")]
     format: Vec<FormatArg>,
-    /// Show empty blanks as placeholders instead of refusing them.
+    /// A draft: show empty blanks as placeholders and render despite the consistency and
+    /// testability errors of `check --release` (without it, any error of that check refuses).
     #[arg(long)]
     draft: bool,
     /// A folder of templates that replace the embedded ones of the same name.
     #[arg(long)]
     templates: Option<PathBuf>,
+    #[command(flatten)]
+    limits: super::LimitsArgs,
 }
 
 /// Why one specification was not rendered: its exit code and what to print.
@@ -54,6 +56,8 @@ struct Failure {
 struct Rendered {
     files: Vec<(PathBuf, Vec<u8>)>,
     placeholders: usize,
+    /// A draft's errors: how many, and the report that lists them.
+    carried: Option<(usize, String)>,
 }
 
 /// Renders every specification (in parallel: each is independent) and writes all their files as one
@@ -86,7 +90,7 @@ pub fn run(args: RenderArgs) -> ExitCode {
         .specs
         .par_iter()
         .zip(&dirs)
-        .map(|(path, dir)| render_one(path, dir, &options))
+        .map(|(path, dir)| render_one(path, dir, &options, args.limits))
         .collect();
     let mut code = 0;
     for r in &results {
@@ -130,6 +134,12 @@ pub fn run(args: RenderArgs) -> ExitCode {
                 "draft: {of}{} empty blank(s) shown as placeholders",
                 r.placeholders
             );
+            if let Some((n, text)) = &r.carried {
+                eprint!("{text}");
+                eprintln!(
+                    "draft: {of}rendered with {n} consistency or testability error(s) that `check --release` rejects"
+                );
+            }
         }
         for (file, _) in &r.files {
             eprintln!("wrote {}", file.display());
@@ -163,42 +173,52 @@ fn out_dirs(specs: &[String], out: &Path) -> Result<Vec<PathBuf>, String> {
         .collect()
 }
 
-/// Loads, traces and renders one specification into memory.
-fn render_one(path: &str, dir: &Path, options: &Options) -> Result<Rendered, Failure> {
+/// Checks one specification as `check --release` does (the same library check, loaded once) and
+/// renders it into memory, unless the check found an error that stops it (`check::stops_render`).
+fn render_one(
+    path: &str,
+    dir: &Path,
+    options: &Options,
+    limits: super::LimitsArgs,
+) -> Result<Rendered, Failure> {
     let bytes = std::fs::read(path).map_err(|e| Failure {
         code: EXIT_USAGE,
         message: format!("error: cannot read {path}: {e}\n"),
     })?;
-    let loaded = spec::load(path, &bytes, spec::Limits::default());
-    let mut diagnostics = loaded.diagnostics;
-    let mut entries = Vec::new();
-    if let Some(s) = &loaded.spec {
-        let (t, d) = trace::trace(s);
-        entries = t;
-        diagnostics.extend(d);
-        if !options.draft {
-            diagnostics.extend(rules::empty_blanks(s));
-        }
-    }
-    diagnostic::sort(&mut diagnostics);
-    let report = FileReport {
-        path: path.to_owned(),
-        diagnostics,
-        trace: entries,
-        source: loaded.source,
+    let check_options = check::Options {
+        release: !options.draft,
+        limits: limits.limits(),
     };
-    let spec = match loaded.spec {
-        Some(s) if report.worst() != Some(Severity::Error) => s,
+    let (report, spec) = check::check_spec(path, &bytes, check_options);
+    let stops = report
+        .diagnostics
+        .iter()
+        .filter(|d| check::stops_render(d, options.draft))
+        .count();
+    let spec = match spec {
+        Some(s) if stops == 0 => s,
         _ => {
+            let why = if options.draft {
+                "(a draft may carry empty blanks and consistency or testability errors, not these)"
+            } else {
+                "(`check --release` rejects it; --draft renders a draft)"
+            };
             return Err(Failure {
                 code: EXIT_FINDINGS,
                 message: format!(
-                    "{}error: {path} has errors; nothing was rendered (with --draft, empty blanks are shown as placeholders)\n",
+                    "{}error: {path} has errors; nothing was rendered {why}\n",
                     report::human(&report, false)
                 ),
             });
         }
     };
+    // Only a draft gets here with errors: they are listed once the files are written.
+    let carried = report
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity == crate::diagnostic::Severity::Error)
+        .count();
+    let carried = (carried > 0).then(|| (carried, report::human(&report, false)));
     let rendered = render::render(&spec, &report.trace, options).map_err(|e| Failure {
         code: EXIT_USAGE,
         message: format!("error: {e}\n"),
@@ -210,5 +230,6 @@ fn render_one(path: &str, dir: &Path, options: &Options) -> Result<Rendered, Fai
             .map(|f| (dir.join(f.name), f.bytes))
             .collect(),
         placeholders: rendered.placeholders,
+        carried,
     })
 }

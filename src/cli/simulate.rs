@@ -89,6 +89,8 @@ struct RunArgs {
     /// parameters (the flags below override or complete them).
     #[arg(long, conflicts_with_all = ["output_type", "scale_factor", "reference_voltage"])]
     spec: Option<PathBuf>,
+    #[command(flatten)]
+    limits: super::LimitsArgs,
     /// Random drift coefficients: "N=0.15 deg/sqrt(h), B=0.5 deg/h, K=0.01 deg/h/sqrt(h), R=…, Q=…, qc=…, Tc=…".
     #[arg(long, default_value = "")]
     noise: String,
@@ -512,24 +514,27 @@ fn coefficients(
 
 /// Reads and binds a specification; one with errors is refused with its diagnostics (printed to
 /// standard error), exit 1; an unreadable file is exit 2.
-pub(super) fn load_spec(path: &Path) -> Result<Spec, ExitCode> {
+pub(super) fn load_spec(path: &Path, limits: super::LimitsArgs) -> Result<Spec, ExitCode> {
     let name = path.display().to_string();
     let bytes = fs::read(path).map_err(|e| {
         eprintln!("error: cannot read {name}: {e}");
         ExitCode::from(EXIT_USAGE)
     })?;
-    let report = check::check(&name, &bytes, check::Options::default());
+    let limits = limits.limits();
+    let options = check::Options {
+        limits,
+        ..check::Options::default()
+    };
+    let report = check::check(&name, &bytes, options);
     if report.worst() == Some(Severity::Error) {
         eprint!("{}", crate::report::human(&report, false));
         eprintln!("error: {name} has errors; it does not describe a device");
         return Err(ExitCode::from(EXIT_FINDINGS));
     }
-    spec::load(&name, &bytes, spec::Limits::default())
-        .spec
-        .ok_or_else(|| {
-            eprintln!("error: {name} could not be bound");
-            ExitCode::from(EXIT_FINDINGS)
-        })
+    spec::load(&name, &bytes, limits).spec.ok_or_else(|| {
+        eprintln!("error: {name} could not be bound");
+        ExitCode::from(EXIT_FINDINGS)
+    })
 }
 
 /// The CSV columns of a scene beyond time, rate, output and true rate.
@@ -834,7 +839,7 @@ pub fn run(args: SimulateArgs) -> ExitCode {
     }
     let a = args.run;
     let spec = match &a.spec {
-        Some(path) => match load_spec(path) {
+        Some(path) => match load_spec(path, a.limits) {
             Ok(s) => Some(s),
             Err(code) => return code,
         },

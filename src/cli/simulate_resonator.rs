@@ -63,6 +63,8 @@ pub struct ResonatorArgs {
     /// and mode, 5.3.8 run-down time, 5.3.11 bandwidth, 5.3.7.3 interruption); flags override.
     #[arg(long)]
     pub spec: Option<PathBuf>,
+    #[command(flatten)]
+    pub limits: super::LimitsArgs,
     /// Mechanization [default: the specification's mode, else whole-angle].
     #[arg(long, value_enum)]
     pub mode: Option<ModeArg>,
@@ -186,7 +188,7 @@ struct Setting {
 /// Runs `simulate resonator`.
 pub fn run(args: ResonatorArgs) -> ExitCode {
     let spec = match &args.spec {
-        Some(p) => match super::simulate::load_spec(p) {
+        Some(p) => match super::simulate::load_spec(p, args.limits) {
             Ok(s) => Some(s),
             Err(code) => return code,
         },

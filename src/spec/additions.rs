@@ -151,6 +151,41 @@ fn text_field(
     }
 }
 
+/// Whether `id` is a well-formed writer-added id: a letter, then letters, digits, `.`, `_` or `-`
+/// (`[A-Za-z][A-Za-z0-9._-]*`). Such an id cannot be taken for a clause number of the standard and
+/// is safe as it stands in a table cell, a CSV cell, a link anchor or a file name.
+pub fn is_writer_id(id: &str) -> bool {
+    let mut chars = id.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+        && chars.all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'))
+}
+
+/// The `id` of a writer-added item, refused (located at the value) unless it is a well-formed id.
+fn id_field(
+    entries: &[(super::node::Key, Node)],
+    path: &str,
+    loc: Location,
+    diags: &mut Vec<Diagnostic>,
+) -> String {
+    let id = text_field(entries, "id", path, loc, diags);
+    if let Some((_, n)) = entries.iter().find(|(k, _)| k.name == "id")
+        && matches!(n.value, Value::String(_) | Value::Number(..))
+        && !is_writer_id(&id)
+    {
+        diags.push(
+            Diagnostic::error(
+                "trace/invalid-id",
+                format!(
+                    "`{path}.id` is {id:?}; a writer-added id starts with a letter and holds only letters, digits, `.`, `_` and `-` (e.g. \"R-1\", \"LAT.2\")"
+                ),
+            )
+            .clauses(["5.2.3"])
+            .at(format!("{path}.id"), n.location),
+        );
+    }
+    id
+}
+
 fn check_keys(
     entries: &[(super::node::Key, Node)],
     allowed: &[&str],
@@ -263,7 +298,7 @@ pub(super) fn read(node: &Node) -> (Additions, Vec<Diagnostic>) {
                 "requirements" => {
                     check_keys(fields, &["id", "title", "statement"], &path, &mut diags);
                     adds.requirements.push(AddedRequirement {
-                        id: text_field(fields, "id", &path, loc, &mut diags),
+                        id: id_field(fields, &path, loc, &mut diags),
                         title: text_field(fields, "title", &path, loc, &mut diags),
                         statement: text_field(fields, "statement", &path, loc, &mut diags),
                         path,
@@ -277,7 +312,7 @@ pub(super) fn read(node: &Node) -> (Additions, Vec<Diagnostic>) {
                         &path,
                         &mut diags,
                     );
-                    let id = text_field(fields, "id", &path, loc, &mut diags);
+                    let id = id_field(fields, &path, loc, &mut diags);
                     let verifies = match fields.iter().find(|(k, _)| k.name == "verifies") {
                         Some((_, v)) => {
                             let (l, d) = links(v, &format!("{path}.verifies"), &id);
@@ -331,4 +366,21 @@ pub(super) fn read(node: &Node) -> (Additions, Vec<Diagnostic>) {
         }
     }
     (adds, diags)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_writer_id;
+
+    #[test]
+    fn writer_ids_are_a_letter_then_letters_digits_dot_underscore_or_hyphen() {
+        for ok in ["R", "R-1", "lat.2_b", "Z9-x.y_z"] {
+            assert!(is_writer_id(ok), "{ok}");
+        }
+        for bad in [
+            "", "1R", "-R", ".R", "_R", "R 1", "R|1", "=A1", "+1", "@x", "R\t1", "Ré", "R/1",
+        ] {
+            assert!(!is_writer_id(bad), "{bad:?}");
+        }
+    }
 }

@@ -36,13 +36,31 @@ impl Default for Limits {
     }
 }
 
+impl Limits {
+    /// The budgets for files up to `max_bytes` (`--max-bytes`): the size and scalar-text budgets
+    /// become `max_bytes`, and the node budget grows with them in the default's proportion (one node
+    /// per 20.97 bytes, 200,000 nodes per 4 MiB; never below the default), so a larger file of the
+    /// same shape fits while memory stays bounded by the size the user accepted. Depth and alias
+    /// budgets do not depend on size and stay.
+    pub fn with_max_bytes(max_bytes: usize) -> Limits {
+        let default = Limits::default();
+        let scaled = (max_bytes as u128 * default.max_nodes as u128 / default.max_bytes as u128)
+            .min(usize::MAX as u128) as usize;
+        Limits {
+            max_bytes,
+            max_nodes: scaled.max(default.max_nodes),
+            ..default
+        }
+    }
+}
+
 /// Decodes and parses a file's bytes. Returns the root node, or the diagnostics that prevented it.
 pub fn parse(bytes: &[u8], limits: Limits) -> Result<(String, Node), Box<Diagnostic>> {
     if bytes.len() > limits.max_bytes {
         return Err(Box::new(Diagnostic::error(
             "yaml/too-large",
             format!(
-                "the file has {} bytes; the loader accepts at most {} bytes (a specification is far smaller)",
+                "the file has {} bytes; the loader accepts at most {} bytes (a specification is far smaller; --max-bytes raises the limit)",
                 bytes.len(),
                 limits.max_bytes
             ),
@@ -110,7 +128,9 @@ fn options(limits: Limits) -> Options {
     options.budget = Some(budget);
     options.duplicate_keys = DuplicateKeyPolicy::Error;
     options.strict_booleans = true;
-    options.alias_limits.max_total_replayed_events = limits.max_nodes;
+    // Alias expansion is bounded by the default node budget whatever --max-bytes allows: a larger
+    // file needs more nodes written out, never more replayed.
+    options.alias_limits.max_total_replayed_events = Limits::default().max_nodes;
     options
 }
 
@@ -181,7 +201,8 @@ fn yaml_error(e: &serde_saphyr::Error, limits: Limits) -> Box<Diagnostic> {
     Box::new(Diagnostic::error(code, budget.unwrap_or(message)).at_location(location))
 }
 
-/// A budget breach in words that name the limit; none of these limits has an option to raise it.
+/// A budget breach in words that name the limit: `--max-bytes` raises the size-bound ones (nodes,
+/// scalar bytes); depth and aliases have no option.
 fn budget_message(e: &serde_saphyr::Error, limits: Limits) -> Option<String> {
     use serde_saphyr::budget::BudgetBreach as B;
     let mut e = e;
@@ -190,28 +211,48 @@ fn budget_message(e: &serde_saphyr::Error, limits: Limits) -> Option<String> {
     {
         e = error;
     }
-    let what = match e {
+    const NO_OPTION: &str = "no option raises it";
+    const RAISE: &str = "--max-bytes raises it";
+    let (what, remedy) = match e {
         serde_saphyr::Error::Budget { breach, .. } => match breach {
-            B::Depth { .. } => format!("nesting deeper than {} levels", limits.max_depth),
-            B::Nodes { .. } => format!("more than {} YAML nodes", limits.max_nodes),
-            B::Aliases { .. } => format!("more than {} aliases", limits.max_aliases),
-            B::Anchors { .. } => format!("more than {} anchors", limits.max_aliases),
-            B::ScalarBytes { .. } => format!("more than {} bytes of scalars", limits.max_bytes),
+            B::Depth { .. } => (
+                format!("nesting deeper than {} levels", limits.max_depth),
+                NO_OPTION,
+            ),
+            B::Nodes { .. } => (format!("more than {} YAML nodes", limits.max_nodes), RAISE),
+            B::Aliases { .. } => (
+                format!("more than {} aliases", limits.max_aliases),
+                NO_OPTION,
+            ),
+            B::Anchors { .. } => (
+                format!("more than {} anchors", limits.max_aliases),
+                NO_OPTION,
+            ),
+            B::ScalarBytes { .. } => (
+                format!("more than {} bytes of scalars", limits.max_bytes),
+                RAISE,
+            ),
             _ => return None,
         },
-        serde_saphyr::Error::AliasReplayLimitExceeded { .. } => format!(
-            "aliases that expand to more than {} YAML nodes",
-            limits.max_nodes
+        serde_saphyr::Error::AliasReplayLimitExceeded { .. } => (
+            format!(
+                "aliases that expand to more than {} YAML nodes",
+                Limits::default().max_nodes
+            ),
+            NO_OPTION,
         ),
         // The parser's own guard against deep flow collections, met before the depth budget.
-        _ if e.to_string().contains("recursion limit exceeded") => format!(
-            "nesting deeper than the YAML parser allows (the loader allows {} levels)",
-            limits.max_depth
+        _ if e.to_string().contains("recursion limit exceeded") => (
+            format!(
+                "nesting deeper than the YAML parser allows (the loader allows {} levels)",
+                limits.max_depth
+            ),
+            NO_OPTION,
         ),
         _ => return None,
     };
     Some(format!(
-        "the document has {what}: over the loader's limit (a specification needs far less; no option raises it)"
+        "the document has {what}: over the loader's limit (a specification needs far less; {remedy})"
     ))
 }
 
@@ -234,4 +275,21 @@ fn first_line(s: &str) -> String {
         line = &line[..i];
     }
     line.to_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Limits;
+
+    #[test]
+    fn max_bytes_scales_the_node_budget_and_never_lowers_it() {
+        // 8 MiB is twice the default 4 MiB: twice the default 200,000 nodes.
+        let twice = Limits::with_max_bytes(8 * 1024 * 1024);
+        assert_eq!(twice.max_bytes, 8_388_608);
+        assert_eq!(twice.max_nodes, 400_000);
+        assert_eq!((twice.max_depth, twice.max_aliases), (64, 1_000));
+        let small = Limits::with_max_bytes(1_000);
+        assert_eq!((small.max_bytes, small.max_nodes), (1_000, 200_000));
+        assert_eq!(Limits::with_max_bytes(4 * 1024 * 1024), Limits::default());
+    }
 }

@@ -4,12 +4,13 @@
 //! maps it to, plus explicit `verifies:` links); each included test must verify a stated requirement
 //! (6.6 lists no test method without a clause 5 requirement).
 
+use std::collections::{HashMap, HashSet};
 use std::sync::OnceLock;
 
 use serde::Serialize;
 
 use crate::diagnostic::{Diagnostic, Location};
-use crate::spec::{ClauseNode, Spec};
+use crate::spec::Spec;
 use crate::standard::{Clause, catalog};
 use crate::suggest;
 
@@ -77,7 +78,14 @@ struct IncludedTest<'a> {
 /// Derives the compliance matrix of a document and the traceability findings.
 pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
     let mut diags = Vec::new();
-    let tests = included_tests(spec, &mut diags);
+    let ids = WriterIds::of(spec);
+    let tests = included_tests(spec, &ids, &mut diags);
+    let verifiers = verifiers(&tests);
+    let verifying_tests = |requirement: &str| -> Vec<&IncludedTest> {
+        verifiers
+            .get(requirement)
+            .map_or_else(Vec::new, |v| v.iter().map(|&i| &tests[i]).collect())
+    };
     let mut entries = Vec::new();
     for (requirement, methods) in requirement_methods() {
         let requirement = *requirement;
@@ -97,10 +105,7 @@ pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
             });
             continue;
         }
-        let verifying: Vec<&IncludedTest> = tests
-            .iter()
-            .filter(|t| t.verifies.iter().any(|r| r == requirement))
-            .collect();
+        let verifying = verifying_tests(requirement);
         let status = if !verifying.is_empty() {
             Status::Verified
         } else if methods.is_empty() {
@@ -122,10 +127,7 @@ pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
         entries.push(entry(requirement.to_owned(), title, status, &verifying));
     }
     for req in &spec.additions.requirements {
-        let verifying: Vec<&IncludedTest> = tests
-            .iter()
-            .filter(|t| t.verifies.contains(&req.id))
-            .collect();
+        let verifying = verifying_tests(&req.id);
         if verifying.is_empty() {
             diags.push(
                 Diagnostic::warning(
@@ -145,7 +147,7 @@ pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
             &verifying,
         ));
     }
-    test_rules(spec, &tests, &mut diags);
+    test_rules(spec, &ids, &tests, &mut diags);
     (entries, diags)
 }
 
@@ -182,8 +184,44 @@ fn entry(
     }
 }
 
+/// The writer's ids, by id: what check_link and the 6.6 rule ask of every link, answered by a
+/// lookup rather than a scan of the additions (a scan per link made the check quadratic).
+struct WriterIds<'s> {
+    requirements: HashSet<&'s str>,
+    tests: HashSet<&'s str>,
+}
+
+impl<'s> WriterIds<'s> {
+    fn of(spec: &'s Spec) -> WriterIds<'s> {
+        let adds = &spec.additions;
+        WriterIds {
+            requirements: adds.requirements.iter().map(|r| r.id.as_str()).collect(),
+            tests: adds.tests.iter().map(|t| t.id.as_str()).collect(),
+        }
+    }
+}
+
+/// For each requirement id, the positions of the included tests that verify it, ascending and each
+/// test once.
+fn verifiers<'t>(tests: &'t [IncludedTest]) -> HashMap<&'t str, Vec<usize>> {
+    let mut map: HashMap<&str, Vec<usize>> = HashMap::new();
+    for (i, t) in tests.iter().enumerate() {
+        for r in &t.verifies {
+            let v = map.entry(r.as_str()).or_default();
+            if v.last() != Some(&i) {
+                v.push(i);
+            }
+        }
+    }
+    map
+}
+
 /// The tests of a document with the requirements each verifies (Annex C plus `verifies:`).
-fn included_tests<'a>(spec: &'a Spec, diags: &mut Vec<Diagnostic>) -> Vec<IncludedTest<'a>> {
+fn included_tests<'a>(
+    spec: &'a Spec,
+    ids: &WriterIds,
+    diags: &mut Vec<Diagnostic>,
+) -> Vec<IncludedTest<'a>> {
     let cat = catalog();
     let mut out = Vec::new();
     for node in spec.clauses.values() {
@@ -199,7 +237,7 @@ fn included_tests<'a>(spec: &'a Spec, diags: &mut Vec<Diagnostic>) -> Vec<Includ
             .map(|(r, _)| (*r).to_owned())
             .collect();
         for l in &node.verifies {
-            check_link(spec, &node.clause.id, l, diags);
+            check_link(spec, ids, &node.clause.id, l, diags);
             verifies.push(l.target.clone());
         }
         out.push(IncludedTest {
@@ -211,21 +249,19 @@ fn included_tests<'a>(spec: &'a Spec, diags: &mut Vec<Diagnostic>) -> Vec<Includ
             location: node.location,
         });
     }
-    let mut seen: Vec<&str> = Vec::new();
+    let mut seen: HashSet<&str> = HashSet::new();
     let added_reqs = &spec.additions.requirements;
     for r in added_reqs {
-        if seen.contains(&r.id.as_str()) || cat.clause(&r.id).is_some() {
+        if !seen.insert(&r.id) || cat.clause(&r.id).is_some() {
             diags.push(duplicate(&r.id, &r.path, r.location));
         }
-        seen.push(&r.id);
     }
     for t in &spec.additions.tests {
-        if seen.contains(&t.id.as_str()) || cat.clause(&t.id).is_some() {
+        if !seen.insert(&t.id) || cat.clause(&t.id).is_some() {
             diags.push(duplicate(&t.id, &t.path, t.location));
         }
-        seen.push(&t.id);
         for l in &t.verifies {
-            check_link(spec, &t.id, l, diags);
+            check_link(spec, ids, &t.id, l, diags);
         }
         for (c, loc) in &t.classes {
             if !cat.test_classes.iter().any(|k| &k.id == c) {
@@ -300,11 +336,17 @@ fn duplicate(id: &str, path: &str, location: Location) -> Diagnostic {
 
 /// A `verifies:` target must be a requirement: a clause 5 clause of the standard or a writer-added
 /// requirement, not a test and not something unknown.
-fn check_link(spec: &Spec, owner: &str, link: &crate::spec::Link, diags: &mut Vec<Diagnostic>) {
+fn check_link(
+    spec: &Spec,
+    ids: &WriterIds,
+    owner: &str,
+    link: &crate::spec::Link,
+    diags: &mut Vec<Diagnostic>,
+) {
     let cat = catalog();
     let t = link.target.as_str();
-    let is_added_req = spec.additions.requirements.iter().any(|r| r.id == t);
-    let is_added_test = spec.additions.tests.iter().any(|x| x.id == t);
+    let is_added_req = ids.requirements.contains(t);
+    let is_added_test = ids.tests.contains(t);
     let std_clause = cat.clause(t);
     let ok = is_added_req || std_clause.is_some_and(is_requirement);
     if ok {
@@ -351,10 +393,9 @@ fn is_requirement(c: &Clause) -> bool {
 
 /// 6.6: each included test must verify an included requirement; 6.2.1: the usual acceptance tests
 /// should run in the acceptance class.
-fn test_rules(spec: &Spec, tests: &[IncludedTest], diags: &mut Vec<Diagnostic>) {
+fn test_rules(spec: &Spec, ids: &WriterIds, tests: &[IncludedTest], diags: &mut Vec<Diagnostic>) {
     let cat = catalog();
-    let stated =
-        |id: &str| spec.includes(id) || spec.additions.requirements.iter().any(|r| r.id == id);
+    let stated = |id: &str| spec.includes(id) || ids.requirements.contains(id);
     for t in tests {
         let is_standard = cat.clause(&t.id).is_some();
         if is_standard && has_included_child(spec, &t.id) {
@@ -405,8 +446,15 @@ fn test_rules(spec: &Spec, tests: &[IncludedTest], diags: &mut Vec<Diagnostic>) 
     }
 }
 
+/// Whether an applicable clause numbered below `id` is present: the clause map is ordered by id, so
+/// those clauses ("6.6.16.1", "6.6.16.2" below "6.6.16") are the keys that follow "6.6.16.".
 fn has_included_child(spec: &Spec, id: &str) -> bool {
-    spec.clauses.values().any(|n: &ClauseNode| {
-        n.clause.id != id && is_same_or_below(&n.clause.id, id) && n.applicable
-    })
+    let prefix = format!("{id}.");
+    spec.clauses
+        .range::<str, _>((
+            std::ops::Bound::Included(prefix.as_str()),
+            std::ops::Bound::Unbounded,
+        ))
+        .take_while(|(k, _)| k.starts_with(&prefix))
+        .any(|(_, n)| n.applicable)
 }
