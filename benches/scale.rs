@@ -105,7 +105,12 @@ fn bench(c: &mut Criterion) {
             .filter(|d| d.severity == cvgspec::diagnostic::Severity::Error)
             .count();
         assert_eq!(errors, 0, "the workload checks clean");
-        assert_eq!(report.trace.len(), n, "one matrix row per requirement");
+        let added = report
+            .trace
+            .iter()
+            .filter(|e| e.status == cvgspec::trace::Status::WriterAdded && !e.tests.is_empty())
+            .count();
+        assert_eq!(added, n, "one verified matrix row per writer-added requirement");
         println!("{n}+{n}: {} bytes", bytes.len());
         group.throughput(Throughput::Elements(2 * n as u64));
         let label = format!("{n}+{n}");

@@ -48,15 +48,24 @@ fn filled_spec(dir: &Path) -> String {
         output: Some("digital".into()),
         schema_path: "cvgspec.schema.json".into(),
     };
-    let path = dir.join("spec.yaml");
+    let path = dir.join(FILLED);
     std::fs::write(&path, template::render(&choices, &valid)).unwrap();
     path.to_string_lossy().into_owned()
 }
 
+/// The file name of the filled template.
+const FILLED: &str = "filled-template.yaml";
+
+/// Renders `spec`. The filled template holds a value of its kind in every blank, not one coherent
+/// gyro, so `check --release` finds consistency and testability errors in it that only a draft may
+/// carry: it is rendered with `--draft`. The examples are releases and render as they are.
 fn render_into(spec: &str, out: &Path, extra: &[&str]) -> common::Run {
     let o = out.to_string_lossy().into_owned();
     let mut args = vec!["render", spec, "--out", &o];
     args.extend_from_slice(extra);
+    if spec.ends_with(FILLED) && !extra.contains(&"--draft") {
+        args.push("--draft");
+    }
     common::cvgspec(&args)
 }
 
