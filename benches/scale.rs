@@ -110,7 +110,10 @@ fn bench(c: &mut Criterion) {
             .iter()
             .filter(|e| e.status == cvgspec::trace::Status::WriterAdded && !e.tests.is_empty())
             .count();
-        assert_eq!(added, n, "one verified matrix row per writer-added requirement");
+        assert_eq!(
+            added, n,
+            "one verified matrix row per writer-added requirement"
+        );
         println!("{n}+{n}: {} bytes", bytes.len());
         group.throughput(Throughput::Elements(2 * n as u64));
         let label = format!("{n}+{n}");
