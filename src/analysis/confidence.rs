@@ -40,7 +40,7 @@ pub fn edf(noise: NoiseType, samples: usize, n: usize) -> f64 {
         }
         NoiseType::BiasInstability => {
             if n == 1 {
-                2.0 * (big_n - 2.0) / (2.3 * big_n - 4.9)
+                2.0 * (big_n - 2.0).powi(2) / (2.3 * big_n - 4.9)
             } else {
                 5.0 * big_n * big_n / (4.0 * m * (big_n + 3.0 * m))
             }
@@ -260,6 +260,14 @@ mod tests {
         let q = chi_square_quantile(0.975, nu);
         let approx = nu + 1.959_964 * (2.0 * nu).sqrt();
         assert!((q - approx).abs() < 1e-5 * nu, "{q} vs {approx}");
+    }
+
+    #[test]
+    fn flicker_fm_edf_at_unit_cluster_is_sp1065() {
+        // SP 1065 §5.2.4, flicker FM at m = 1: 2(N − 2)²/(2.3N − 4.9); M = 100 rate samples, N = 101:
+        // 2·99²/(2.3·101 − 4.9) = 19602/227.4 = 86.2005 (by hand)
+        let v = edf(NoiseType::BiasInstability, 100, 1);
+        assert!((v - 86.2005).abs() < 1e-4, "{v}");
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! samples in SI units (rad/s, s) that return typed results and typed errors.
 
 pub mod allan;
+pub mod allan_covariance;
 pub mod allan_fit;
 pub mod bias;
 pub(crate) mod compensated;
