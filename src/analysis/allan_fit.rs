@@ -33,7 +33,7 @@ use std::fmt;
 use nalgebra::{DMatrix, DVector};
 
 use super::allan::AllanVariance;
-use super::confidence::{BadConfidence, NoiseType, edf, variance_interval};
+use super::confidence::{NoiseType, edf};
 
 /// The five random drift coefficients, in SI.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,7 +51,7 @@ pub struct DriftCoefficients {
 }
 
 /// The noise types in the order of the coefficient vector.
-const TERMS: [NoiseType; 5] = [
+pub(crate) const TERMS: [NoiseType; 5] = [
     NoiseType::AngleRandomWalk,
     NoiseType::BiasInstability,
     NoiseType::RateRandomWalk,
@@ -66,7 +66,7 @@ pub const REWEIGHTINGS: usize = 4;
 pub const FLICKER_FACTOR: f64 = 2.0 * LN_2 / PI;
 
 /// The basis function of each term at τ: σ²(τ) = Σ c_j f_j(τ).
-fn basis(tau: f64) -> [f64; 5] {
+pub(crate) fn basis(tau: f64) -> [f64; 5] {
     [
         1.0 / tau,
         FLICKER_FACTOR,
@@ -77,12 +77,19 @@ fn basis(tau: f64) -> [f64; 5] {
 }
 
 impl DriftCoefficients {
-    fn squares(&self) -> [f64; 5] {
+    /// The squares (N², B², K², R², Q²), the fit's unknowns.
+    pub(crate) fn squares(&self) -> [f64; 5] {
         [self.n, self.b, self.k, self.r, self.q].map(|v| v * v)
     }
 
-    fn from_squares(c: [f64; 5]) -> Self {
+    pub(crate) fn from_squares(c: [f64; 5]) -> Self {
         let [n, b, k, r, q] = c.map(f64::sqrt);
+        DriftCoefficients { n, b, k, r, q }
+    }
+
+    /// Every coefficient times `factor` (the curve's scale taken back out).
+    pub(crate) fn scaled(&self, factor: f64) -> Self {
+        let [n, b, k, r, q] = [self.n, self.b, self.k, self.r, self.q].map(|v| v * factor);
         DriftCoefficients { n, b, k, r, q }
     }
 
@@ -146,49 +153,6 @@ pub struct NoiseFit {
     pub edf: Vec<f64>,
 }
 
-impl NoiseFit {
-    /// The confidence interval (SI, level `confidence`) of the fitted coefficient of `term`, read at
-    /// the cluster time that determines it best: at each point, the coefficient's share s of the
-    /// fitted σ²(τ) gives its square a relative standard error √(2/ν)/s (ν the point's EDF), and the
-    /// point with the smallest one is used. There, the χ² interval of σ²(τ) with ν degrees of
-    /// freedom (12.11.4.1.2 b)), less the other terms' fitted variance, divided by the term's basis
-    /// function, bounds the square of the coefficient (floored at zero). `None` when the term was
-    /// fitted as zero.
-    pub fn interval(
-        &self,
-        avar: &AllanVariance,
-        term: NoiseType,
-        confidence: f64,
-    ) -> Result<Option<(f64, f64)>, BadConfidence> {
-        let Some(j) = TERMS.iter().position(|t| *t == term) else {
-            return Ok(None);
-        };
-        let c = self.fit.squares();
-        if c[j] <= 0.0 {
-            return Ok(None);
-        }
-        let best = avar
-            .points
-            .iter()
-            .zip(&self.edf)
-            .map(|(p, &nu)| {
-                let f = basis(p.tau);
-                let model = self.fit.avar(p.tau);
-                let share = c[j] * f[j] / model;
-                ((2.0 / nu).sqrt() / share, p.tau, nu, model, f[j])
-            })
-            .filter(|b| b.0.is_finite())
-            .min_by(|a, b| a.0.total_cmp(&b.0));
-        let Some((_, _, nu, model, f)) = best else {
-            return Ok(None);
-        };
-        let (lo, hi) = variance_interval(model, nu, confidence)?;
-        let others = model - c[j] * f;
-        let bound = |v: f64| ((v - others) / f).max(0.0).sqrt();
-        Ok(Some((bound(lo), bound(hi))))
-    }
-}
-
 /// Why the coefficients could not be fitted.
 #[derive(Clone, Debug, PartialEq)]
 pub enum FitError {
@@ -196,6 +160,12 @@ pub enum FitError {
     NoVariance,
     /// No term was selected for the fit.
     NoTerms,
+    /// A confidence level outside (0, 1).
+    Confidence(f64),
+    /// A significance level outside (0, 0.5).
+    Significance(f64),
+    /// A τ range (s) that is empty or not positive.
+    TauRange(f64, f64),
 }
 
 impl fmt::Display for FitError {
@@ -206,6 +176,14 @@ impl fmt::Display for FitError {
                 "the Allan variance is zero at every tau: there is no random drift to fit"
             ),
             FitError::NoTerms => write!(f, "no random drift term was selected for the fit"),
+            FitError::Confidence(c) => write!(f, "confidence level {c} is not between 0 and 1"),
+            FitError::Significance(a) => {
+                write!(f, "significance level {a} is not between 0 and 0.5")
+            }
+            FitError::TauRange(lo, hi) => write!(
+                f,
+                "the tau range {lo} s .. {hi} s is empty or not positive"
+            ),
         }
     }
 }
@@ -323,7 +301,7 @@ fn weighted_nnls(
 
 /// The graphical read-off: for each term alone, the largest coefficient whose curve stays below the
 /// measured one.
-fn read_off(avar: &AllanVariance) -> DriftCoefficients {
+pub(crate) fn read_off(avar: &AllanVariance) -> DriftCoefficients {
     let mut c = [f64::INFINITY; 5];
     for p in &avar.points {
         for (cj, f) in c.iter_mut().zip(basis(p.tau)) {

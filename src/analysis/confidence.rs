@@ -28,6 +28,19 @@ pub enum NoiseType {
     RateRamp,
 }
 
+impl NoiseType {
+    /// The coefficient's symbol (5.3.3.2 a)–e)).
+    pub fn symbol(self) -> &'static str {
+        match self {
+            NoiseType::AngleRandomWalk => "N",
+            NoiseType::BiasInstability => "B",
+            NoiseType::RateRandomWalk => "K",
+            NoiseType::RateRamp => "R",
+            NoiseType::Quantization => "Q",
+        }
+    }
+}
+
 /// Equivalent degrees of freedom of the overlapping Allan variance of M rate samples at cluster size n.
 pub fn edf(noise: NoiseType, samples: usize, n: usize) -> f64 {
     let big_n = samples as f64 + 1.0;
@@ -111,8 +124,8 @@ pub fn chi_square_quantile(p: f64, nu: f64) -> f64 {
 }
 
 /// The standard normal quantile by Acklam's rational approximation (relative error < 1.2e-9),
-/// used only as the starting point of the χ² bisection.
-fn normal_quantile(p: f64) -> f64 {
+/// the starting point of the χ² bisection and the critical value of a significance test.
+pub(crate) fn normal_quantile(p: f64) -> f64 {
     const A: [f64; 6] = [
         -3.969683028665376e1,
         2.209460984245205e2,

@@ -10,6 +10,7 @@ pub mod confidence;
 pub mod line;
 pub mod misalignment;
 pub mod psd;
+pub mod random_drift;
 pub mod scale_factor;
 pub mod sensitivity;
 

@@ -16,9 +16,10 @@ use super::{EXIT_FINDINGS, EXIT_USAGE};
 use crate::analysis::allan::{
     TauSet, overlapping_allan_variance, overlapping_allan_variance_owned,
 };
-use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
+use crate::analysis::allan_fit::{DriftCoefficients, FitError};
 use crate::analysis::bias::{Orientation, drift_bias};
 use crate::analysis::confidence::{NoiseType, variance_interval};
+use crate::analysis::random_drift::{NoiseIdentifier, NoiseOptions, TermChoice};
 use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use crate::analysis::psd::{Sided, welch_psd};
 use crate::analysis::scale_factor::{RateMeasurement, scale_factor};
@@ -26,6 +27,37 @@ use crate::data::csv::{CsvTable, parse_csv};
 use crate::data::raw::{RawError, RawFormat, read_raw};
 use crate::data::{DEFAULT_SAMPLE_BUDGET, Samples, sample_rate_from_times};
 use crate::quantity::{Dimension, Quantity, Unit};
+
+/// The settings of the noise identification (`analysis::random_drift::NoiseOptions`).
+#[derive(Debug, Args)]
+struct NoiseArgs {
+    /// Confidence level of the intervals.
+    #[arg(long, default_value_t = 0.95)]
+    confidence: f64,
+    /// Fit exactly these terms, e.g. `N,B,K` (symbols of 5.3.3.2: N, B, K, R, Q); by default the
+    /// significance test selects among N, B, K (and R, Q with --ramp, --quantization).
+    #[arg(long)]
+    terms: Option<String>,
+    /// Let the fit consider a rate ramp R (5.3.3.2 d); a record that can ramp).
+    #[arg(long)]
+    ramp: bool,
+    /// Let the fit consider quantization Q (5.3.3.2 e); a digital or angle output).
+    #[arg(long)]
+    quantization: bool,
+    /// One-sided level of the test that drops a term the data do not support.
+    #[arg(long, default_value_t = 0.01)]
+    significance: f64,
+    /// Shortest cluster time the fit reads, e.g. `0.5 s` (default: from the sample interval and
+    /// the bandwidth).
+    #[arg(long)]
+    tau_min: Option<String>,
+    /// Longest cluster time the fit reads (default: the whole curve).
+    #[arg(long)]
+    tau_max: Option<String>,
+    /// The gyro's 5.3.11 bandwidth, e.g. `30 Hz`: the fit reads τ ≥ 10/f.
+    #[arg(long)]
+    bandwidth: Option<String>,
+}
 
 /// Reduce gyro test data as the Part II results subclauses prescribe.
 #[derive(Debug, Args)]
@@ -36,16 +68,16 @@ pub struct AnalyzeArgs {
 
 #[derive(Debug, Subcommand)]
 enum Analysis {
-    /// 12.11.4.1.2 b) overlapping Allan deviation, confidence intervals, fit of N, B, K, R, Q.
+    /// 12.11.4.1.2 b) overlapping Allan deviation, confidence intervals, and the N, B, K (R, Q when
+    /// asked) the record supports, with their intervals.
     Allan {
         #[command(flatten)]
         input: SampleInput,
         /// Cluster times: `octave`, `all`, or a list of seconds `T1,T2,...`.
         #[arg(long, default_value = "octave")]
         taus: String,
-        /// Confidence level of the intervals.
-        #[arg(long, default_value_t = 0.95)]
-        confidence: f64,
+        #[command(flatten)]
+        noise: NoiseArgs,
     },
     /// 12.11.4.1.2 a) Welch power spectral density.
     Psd {
@@ -216,11 +248,7 @@ pub fn run(args: AnalyzeArgs) -> ExitCode {
 
 fn dispatch(analysis: &Analysis) -> Result<String, Failure> {
     match analysis {
-        Analysis::Allan {
-            input,
-            taus,
-            confidence,
-        } => allan(input, taus, *confidence),
+        Analysis::Allan { input, taus, noise } => allan(input, taus, noise),
         Analysis::Psd {
             input,
             segment,
@@ -406,6 +434,25 @@ struct AllanJson {
     ci_high: Vec<f64>,
     fit: FitJson,
     read_off: FitJson,
+    noise: NoiseJson,
+}
+
+/// How the coefficients were identified (`analysis::random_drift`).
+#[derive(Serialize)]
+struct NoiseJson {
+    method: &'static str,
+    terms_fitted: Vec<&'static str>,
+    terms_dropped: Vec<DroppedJson>,
+    significance: f64,
+    tau_min_s: f64,
+    tau_max_s: f64,
+    tau_rule: String,
+}
+
+#[derive(Serialize)]
+struct DroppedJson {
+    term: &'static str,
+    z: f64,
 }
 
 #[derive(Serialize)]
@@ -419,7 +466,8 @@ struct FitJson {
 }
 
 /// A fitted coefficient with, when the fit gives one, its confidence interval (same unit, at the
-/// `confidence` level of the output; see `NoiseFit::interval`).
+/// `confidence` level of the output; see `analysis::random_drift`; an upper bound the data do not
+/// give is null).
 #[derive(Serialize)]
 struct Coefficient {
     value: f64,
@@ -464,14 +512,59 @@ fn parse_taus(text: &str) -> Result<TauSet, Failure> {
     }
 }
 
-fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Failure> {
+/// The noise options of the command line.
+fn noise_options(args: &NoiseArgs) -> Result<NoiseOptions, Failure> {
+    let mut o = NoiseOptions::new(args.ramp, args.quantization);
+    o.confidence = args.confidence;
+    o.significance = args.significance;
+    if let Some(list) = &args.terms {
+        let terms = list
+            .split(',')
+            .map(|t| {
+                let t = t.trim();
+                [
+                    NoiseType::AngleRandomWalk,
+                    NoiseType::BiasInstability,
+                    NoiseType::RateRandomWalk,
+                    NoiseType::RateRamp,
+                    NoiseType::Quantization,
+                ]
+                .into_iter()
+                .find(|n| n.symbol() == t)
+                .ok_or_else(|| {
+                    usage(format!(
+                        "--terms: expected a list of N, B, K, R, Q, found `{t}`"
+                    ))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        o.terms = TermChoice::Fixed(terms);
+    }
+    let time = |t: &Option<String>, flag| {
+        t.as_deref()
+            .map(|t| quantity_for(t, Dimension::TIME, "s", flag))
+            .transpose()
+    };
+    o.tau_min = time(&args.tau_min, "--tau-min")?;
+    o.tau_max = time(&args.tau_max, "--tau-max")?;
+    o.bandwidth = args
+        .bandwidth
+        .as_deref()
+        .map(|t| quantity_for(t, Dimension::FREQUENCY, "Hz", "--bandwidth"))
+        .transpose()?;
+    Ok(o)
+}
+
+fn allan(input: &SampleInput, taus: &str, args: &NoiseArgs) -> Result<String, Failure> {
     let unit = unit_for(&input.unit, Dimension::ANGULAR_RATE, "--unit")?;
     let taus = parse_taus(taus)?;
+    let confidence = args.confidence;
     if !(confidence > 0.0 && confidence < 1.0) {
         return Err(usage(format!(
             "--confidence: {confidence} is not between 0 and 1"
         )));
     }
+    let options = noise_options(args)?;
     let (samples, rate_hz) = load_samples(input)?;
     // σ² is homogeneous of degree 2: compute in the file's unit, then scale; an f64 record becomes
     // the work buffer itself, an f32 record (half the memory) is widened into one
@@ -486,32 +579,46 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         p.avar *= k2;
     }
     let adev_unit = fixed_unit("deg/h");
-    let fitted = fit_drift_coefficients(&avar).ok();
-    let mut intervals = [None; 5];
-    if let Some(f) = &fitted {
-        for (slot, term) in intervals.iter_mut().zip([
-            NoiseType::AngleRandomWalk,
-            NoiseType::BiasInstability,
-            NoiseType::RateRandomWalk,
-            NoiseType::RateRamp,
-            NoiseType::Quantization,
-        ]) {
-            *slot = f.interval(&avar, term, confidence).map_err(usage)?;
-        }
-    }
-    let (fit, read_off, edfs) = match fitted {
-        Some(f) => (f.fit, f.read_off, f.edf),
+    let identified = match NoiseIdentifier::new(options.clone()).identify(&avar) {
+        Ok(id) => Some(id),
         // a constant record: every σ² is exactly zero, and so is every coefficient
-        None => {
-            let zero = DriftCoefficients {
-                n: 0.0,
-                b: 0.0,
-                k: 0.0,
-                r: 0.0,
-                q: 0.0,
-            };
-            (zero, zero, vec![1.0; avar.points.len()])
-        }
+        Err(FitError::NoVariance) => None,
+        Err(e) => return Err(usage(e)),
+    };
+    let zero = DriftCoefficients {
+        n: 0.0,
+        b: 0.0,
+        k: 0.0,
+        r: 0.0,
+        q: 0.0,
+    };
+    let (fit, read_off, edfs, intervals) = match &identified {
+        Some(f) => (f.fit, f.read_off, f.edf.clone(), f.intervals),
+        None => (zero, zero, vec![1.0; avar.points.len()], [None; 5]),
+    };
+    let noise = NoiseJson {
+        method: "IEEE 952 Allan variance fit (weighted non-negative least squares, intervals from the joint covariance across tau)",
+        terms_fitted: identified
+            .iter()
+            .flat_map(|f| f.terms.iter().map(|t| t.symbol()))
+            .collect(),
+        terms_dropped: identified
+            .iter()
+            .flat_map(|f| {
+                f.dropped.iter().map(|d| DroppedJson {
+                    term: d.term.symbol(),
+                    z: d.z,
+                })
+            })
+            .collect(),
+        significance: options.significance,
+        tau_min_s: identified.as_ref().map_or(0.0, |f| f.tau_range.0),
+        tau_max_s: identified
+            .as_ref()
+            .map_or(0.0, |f| f.tau_range.1.min(avar.points.last().map_or(0.0, |p| p.tau))),
+        tau_rule: identified
+            .as_ref()
+            .map_or_else(|| "no variance to fit".to_owned(), |f| f.tau_rule.to_string()),
     };
     let mut ci_low = Vec::new();
     let mut ci_high = Vec::new();
@@ -536,6 +643,7 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         ci_high,
         fit: FitJson::new(&fit, intervals),
         read_off: FitJson::new(&read_off, [None; 5]),
+        noise,
     };
     if input.file.format == OutputFormat::Json {
         return json(&out);
@@ -562,7 +670,33 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
             out.tau_s[i], out.adev[i], out.terms[i], out.ci_low[i], out.ci_high[i]
         );
     }
-    let _ = writeln!(s, "fit (weighted non-negative least squares) and read-off:");
+    let n = &out.noise;
+    let _ = writeln!(s, "fit: {}", n.method);
+    let _ = writeln!(
+        s,
+        "  tau {:.6e} s .. {:.6e} s ({})",
+        n.tau_min_s, n.tau_max_s, n.tau_rule
+    );
+    let dropped: Vec<String> = n
+        .terms_dropped
+        .iter()
+        .map(|d| format!("{} (z = {:.2})", d.term, d.z))
+        .collect();
+    let _ = writeln!(
+        s,
+        "  terms fitted: {}; dropped at the {} % significance level: {}",
+        if n.terms_fitted.is_empty() {
+            "none".to_owned()
+        } else {
+            n.terms_fitted.join(", ")
+        },
+        n.significance * 100.0,
+        if dropped.is_empty() {
+            "none".to_owned()
+        } else {
+            dropped.join(", ")
+        }
+    );
     for (name, f, r) in [
         ("N", &out.fit.N, &out.read_off.N),
         ("B", &out.fit.B, &out.read_off.B),
@@ -570,9 +704,16 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         ("R", &out.fit.R, &out.read_off.R),
         ("Q", &out.fit.Q, &out.read_off.Q),
     ] {
+        let ci = match (f.ci_low, f.ci_high) {
+            (Some(lo), Some(hi)) => format!(
+                "   {:.0}% [{lo:.6e}, {hi:.6e}]",
+                confidence * 100.0
+            ),
+            _ => String::new(),
+        };
         let _ = writeln!(
             s,
-            "  {name} = {:.6e} {}   (read-off {:.6e})",
+            "  {name} = {:.6e} {}{ci}   (read-off {:.6e})",
             f.value, f.unit, r.value
         );
     }

@@ -13,7 +13,7 @@ use crate::check;
 use crate::device::{self, Device, SceneParameters};
 use crate::diagnostic::Severity;
 use crate::model::text::{self, TextError};
-use crate::model::{Coefficients, OutputType, Term};
+use crate::model::{Bandwidth, Coefficients, OutputType, Term};
 use crate::quantity::{Dimension, Quantity, Unit};
 use crate::sim::{
     Conditions, FlickerMethod, Orientation, Quantization, RateRun, RunError, Sample, Scene,
@@ -95,6 +95,11 @@ struct RunArgs {
     /// DF, the bias, e.g. "1 deg/h".
     #[arg(long)]
     bias: Option<String>,
+    /// The 5.3.11 bandwidth of a band-limited gyro, e.g. "10 Hz": a second-order low pass with
+    /// ζ = 1/√2 (−3 dB at this frequency) that the random drift of the drift scene and the input of
+    /// the transfer-function scene pass through.
+    #[arg(long)]
+    filter: Option<String>,
     /// Other 8.3 coefficients: "ThetaX=0.5 mrad, epsK0=300 ppm, DT=0.01 deg/h/degC, Da=1 deg/h/g, …".
     #[arg(long, default_value = "")]
     coefficients: String,
@@ -505,6 +510,12 @@ fn coefficients(
     text::apply_noise(&mut c, &a.noise).map_err(|e| Usage(format!("--noise: {e}")))?;
     if let Some(b) = &a.bias {
         c.bias = si("bias", b, Dimension::ANGULAR_RATE, "deg/h")?;
+    }
+    if let Some(f) = &a.filter {
+        c.bandwidth = Some(Bandwidth {
+            natural_frequency: si("filter", f, Dimension::FREQUENCY, "Hz")?,
+            damping: std::f64::consts::FRAC_1_SQRT_2,
+        });
     }
     c.validate().map_err(|e| Usage(e.to_string()))?;
     Ok(c)

@@ -82,6 +82,8 @@ pub struct Simulation {
     quantization: Quantization,
     modeled: Vec<Term>,
     bandwidth: bool,
+    /// The random drift passes through the bandwidth model (the drift scene of a band-limited gyro).
+    filtered_drift: bool,
     turn_on: bool,
     harmonics: bool,
     /// The flicker generator, planned once for every trial (when B is given).
@@ -381,6 +383,11 @@ impl Simulation {
             c.scale_factor_nonlinearity = 0.0;
         }
         let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
+        // 5.3.11: the sensor's own noise leaves through the same dynamics as its rate signal, so a
+        // drift run of a band-limited gyro sees its random drift low-pass filtered
+        let filtered_drift = c.bandwidth.is_some()
+            && !c.noise.is_empty()
+            && matches!(scene, Scene::Drift { .. });
         let samples: usize = segments.iter().map(|s| s.1).sum();
         let planned = plan
             .filter(|p| p.samples() == samples)
@@ -403,6 +410,7 @@ impl Simulation {
             quantization,
             modeled,
             bandwidth,
+            filtered_drift,
             turn_on,
             harmonics,
         })
@@ -458,9 +466,10 @@ impl Simulation {
         &self.modeled
     }
 
-    /// True when the bandwidth model (12.15) is applied to the input.
+    /// True when the bandwidth model is applied: to the input (12.15), or to the random drift of
+    /// a drift run (5.3.11).
     pub fn models_bandwidth(&self) -> bool {
-        self.bandwidth
+        self.bandwidth || self.filtered_drift
     }
 
     /// The scene.
@@ -499,6 +508,10 @@ impl Simulation {
         let mut emitted_total = 0.0f64;
         let mut pickoff = 0.0f64;
         let mut filter: Option<SecondOrder> = None;
+        let mut drift_filter = match (self.filtered_drift, &c.bandwidth) {
+            (true, Some(bw)) => Some(SecondOrder::new(bw, dt, 0.0)),
+            _ => None,
+        };
         // The simulated supply of a ratiometric output is at its reference voltage: no Part II scene
         // varies it.
         let mut x = Inputs {
@@ -541,6 +554,13 @@ impl Simulation {
                 let take = chunk.min(n - i);
                 dr[..take].iter_mut().for_each(|v| *v = 0.0);
                 drift.add_to(&mut dr[..take]).map_err(RunError::Sim)?;
+                if let Some(f) = &mut drift_filter {
+                    // each sample held over its interval
+                    for v in &mut dr[..take] {
+                        f.step(*v, *v);
+                        *v = f.output();
+                    }
+                }
                 out.clear();
                 if let (Some((s, op)), false) =
                     (&fixed, self.quantization == Quantization::OutputWord)

@@ -1,8 +1,11 @@
 //! The 12.11 drift run on the bench: N, B, K, R and Q of 5.3.3.2.a–e through the static run of
 //! 12.11.3.1 with the document's record length, orientation and latitude, reduced by the overlapping
-//! Allan variance and its coefficient fit (12.11.4.1.2 b), `analysis::allan_fit`). The device has
-//! every stated limit (the bias and the other noise terms too); the coefficient under test is f × its
-//! limit.
+//! Allan variance and the noise identification `analyze allan` runs (12.11.4.1.2 b),
+//! `analysis::random_drift`), with the settings the document implies: N, B, K selected by the
+//! significance test, R a candidate only when 5.3.3.2 d) is stated, Q only when 5.3.3.2 e) is stated
+//! and the output is not analog, and the τ range from the 5.3.11 bandwidth when stated. The device
+//! has every stated limit (the bias and the other noise terms too); the coefficient under test is f ×
+//! its limit.
 //!
 //! Reduction: a record of more than [`MAX_SAMPLES`] samples is simulated at D·τ0 (D a power of
 //! two) and the fit reads the octave cluster times from D·τ0 up. This is exact for N and Q (white
@@ -14,11 +17,14 @@
 //! would then exceed [`HARD_CAP`] samples.
 
 use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
+use std::sync::Arc;
+
 use crate::analysis::allan::{TauSet, overlapping_allan_variance_owned};
-use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
+use crate::analysis::allan_fit::DriftCoefficients;
+use crate::analysis::random_drift::{NoiseIdentifier, NoiseOptions};
 use crate::check::consistency::read::quantity;
 use crate::device::{Device, SceneParameters};
-use crate::model::Coefficients;
+use crate::model::{Coefficients, OutputType};
 use crate::quantity::format_sig;
 use crate::sim::{Conditions, Orientation, Quantization, Scene, Simulation};
 use crate::spec::Spec;
@@ -138,10 +144,18 @@ struct DriftRun {
     interval: f64,
     /// What the simulation models and reduces.
     model: String,
+    /// The reduction, shared by every trial of every fraction (one record layout).
+    identifier: Arc<NoiseIdentifier>,
 }
 
 impl DriftRun {
-    fn from_spec(spec: &Spec, record: f64, tau0: f64) -> Result<DriftRun, BenchError> {
+    fn from_spec(
+        spec: &Spec,
+        record: f64,
+        tau0: f64,
+        ramp: bool,
+        quantization: bool,
+    ) -> Result<DriftRun, BenchError> {
         if !(record.is_finite() && record > 0.0 && tau0.is_finite() && tau0 > 0.0) {
             return Err(BenchError::Parameter(
                 "the 12.11.3.1 record length and sample interval must be positive".to_owned(),
@@ -190,6 +204,13 @@ impl DriftRun {
         } else {
             String::new()
         };
+        let analog = matches!(device.coefficients.output, OutputType::Analog);
+        let mut options = NoiseOptions::new(ramp, quantization && !analog);
+        options.bandwidth = device
+            .coefficients
+            .bandwidth
+            .as_ref()
+            .map(|b| b.natural_frequency);
         let model = format!(
             "random drift {} at the stated limits, the one under test at f × its limit{reduced}",
             device.coefficients.noise.given_symbols().join(", ")
@@ -200,6 +221,7 @@ impl DriftRun {
             conditions,
             interval,
             model,
+            identifier: Arc::new(NoiseIdentifier::new(options)),
         })
     }
 }
@@ -208,6 +230,7 @@ impl DriftRun {
 struct DriftTrial {
     simulation: Simulation,
     interval: f64,
+    identifier: Arc<NoiseIdentifier>,
     read: fn(&DriftCoefficients) -> f64,
 }
 
@@ -215,7 +238,7 @@ impl Trial for DriftTrial {
     fn estimate(&self, seed: u64, id: u64) -> Result<f64, BenchError> {
         let rates = self.simulation.rates(seed, id)?;
         let avar = overlapping_allan_variance_owned(rates, self.interval, &TauSet::Octave)?;
-        let fit = fit_drift_coefficients(&avar)?;
+        let fit = self.identifier.identify(&avar)?;
         Ok((self.read)(&fit.fit))
     }
 }
@@ -239,10 +262,16 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
     if stated.is_empty() {
         return Vec::new();
     }
+    let is_stated = |symbol| stated.iter().any(|(c, _, _)| c.symbol == symbol);
+    let (ramp, quantization) = (is_stated("R"), is_stated("Q"));
     let run = match (record, interval) {
-        (Some((_, t)), Some((_, tau0))) => {
-            DriftRun::from_spec(spec, t.si_difference(), tau0.si_difference())
-        }
+        (Some((_, t)), Some((_, tau0))) => DriftRun::from_spec(
+            spec,
+            t.si_difference(),
+            tau0.si_difference(),
+            ramp,
+            quantization,
+        ),
         _ => Err(BenchError::Parameter(
             "12.11.3.1 states no record length or no sample interval".to_owned(),
         )),
@@ -295,6 +324,7 @@ pub(super) fn benches(spec: &Spec) -> Vec<Candidate<'_>> {
                     Ok(Box::new(DriftTrial {
                         simulation,
                         interval: run.interval,
+                        identifier: Arc::clone(&run.identifier),
                         read,
                     }) as Box<dyn Trial>)
                 }),
