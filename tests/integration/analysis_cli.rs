@@ -367,3 +367,62 @@ fn psd_of_white_noise_has_the_stated_level_and_sidedness() {
     assert!((w[10] / v[10] - 2.0).abs() < 1e-12);
     assert!((w[0] / v[0] - 1.0).abs() < 1e-12);
 }
+
+/// A white-noise record through a 10 Hz bandwidth (`simulate --filter`): the low pass lowers σ² at
+/// τ0 (a second-order Butterworth passes white noise in an equivalent band of 1.11·f = 11 Hz of the
+/// 50 Hz Nyquist band, so σ²(τ0) ≤ 0.22·N²/τ0, checked against half), and `analyze allan
+/// --bandwidth 10Hz` reads τ ≥ 1 s and says why; `--terms N` fits N alone, and the stated N is inside
+/// its 99.9 % interval.
+#[test]
+fn bandwidth_sets_the_tau_range_and_terms_fix_the_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("w.f64");
+    let p = p.to_str().unwrap();
+    let sim = run(&[
+        "simulate",
+        "--noise",
+        "N=0.15 deg/sqrt(h)",
+        "--filter",
+        "10 Hz",
+        "--sample-rate",
+        "100",
+        "--duration",
+        "30min",
+        "--seed",
+        "4",
+        "--output-format",
+        "f64le",
+        "-o",
+        p,
+    ]);
+    assert!(sim.status.success(), "{}", String::from_utf8_lossy(&sim.stderr));
+    assert!(String::from_utf8_lossy(&sim.stdout).contains("bandwidth"));
+    let v = json(&run(&[
+        "analyze",
+        "allan",
+        p,
+        "--sample-rate",
+        "100",
+        "--bandwidth",
+        "10 Hz",
+        "--terms",
+        "N",
+        "--confidence",
+        "0.999",
+        "--format",
+        "json",
+    ]));
+    let n_deg_h = 0.15 * 60.0; // deg/h·√s
+    let white_at_tau0 = n_deg_h * n_deg_h / 0.01;
+    let a0 = v["adev"][0].as_f64().unwrap();
+    assert!(a0 * a0 < 0.5 * white_at_tau0, "{a0}");
+    assert_eq!(v["noise"]["tau_min_s"], 1.0);
+    assert!(v["noise"]["tau_rule"].as_str().unwrap().contains("bandwidth"));
+    assert_eq!(v["noise"]["terms_fitted"], serde_json::json!(["N"]));
+    let n = &v["fit"]["N"];
+    let (lo, hi) = (n["ci_low"].as_f64().unwrap(), n["ci_high"].as_f64().unwrap());
+    assert!(lo <= 0.15 && 0.15 <= hi, "[{lo}, {hi}]");
+    let bad = run(&["analyze", "allan", p, "--sample-rate", "100", "--terms", "N,X"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--terms"));
+}

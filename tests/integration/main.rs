@@ -4,6 +4,7 @@ mod analysis_allan;
 mod analysis_allan_large;
 mod analysis_cli;
 mod analysis_fit;
+mod analysis_noise_id;
 mod analysis_scale_factor;
 mod analysis_support;
 mod bad_corpus;
