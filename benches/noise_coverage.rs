@@ -5,9 +5,10 @@
 //!
 //! `cargo bench --locked --bench noise_coverage` prints the table (markdown). `NOISE_SEEDS` sets the
 //! seeds per case (default 200), `NOISE_CASES` a comma-separated subset of case names. Each seed is
-//! one record (seed s, trial 0), reduced twice: with the true terms fixed (`--terms`), which measures
+//! one record (seed s, trial 0), reduced three times: with the true terms fixed (`--terms`), which measures
 //! the estimator and its intervals, and with the default selection, which counts the absent terms it
-//! fits and the present ones it drops. Per coefficient: mean of fitted/true with the standard error
+//! fits and the present ones it drops, and once more by generalized least squares with the true
+//! terms (`--method gls`). Per coefficient: mean of fitted/true with the standard error
 //! of that mean, and the seeds whose 95 % interval held the truth.
 
 use std::time::Instant;
@@ -15,7 +16,9 @@ use std::time::Instant;
 use cvgspec::analysis::allan::{TauSet, overlapping_allan_variance_owned};
 use cvgspec::analysis::allan_fit::DriftCoefficients;
 use cvgspec::analysis::confidence::NoiseType;
-use cvgspec::analysis::random_drift::{NoiseIdentifier, NoiseOptions, TermChoice};
+use cvgspec::analysis::random_drift::{
+    Method, NoiseIdentification, NoiseIdentifier, NoiseOptions, TermChoice,
+};
 use cvgspec::model::{Bandwidth, Coefficients, NoiseCoefficients, OutputType};
 use cvgspec::sim::{Conditions, FlickerMethod, Orientation, Quantization, Scene, Simulation};
 use rayon::prelude::*;
@@ -54,11 +57,29 @@ fn cases() -> Vec<Case> {
     use FlickerMethod::{Kasdin, MarkovSum};
     vec![
         case("N only, 2 h", noise(n, 0.0, 0.0), 2.0, MarkovSum, None),
-        case("B only, 2 h (markov)", noise(0.0, b, 0.0), 2.0, MarkovSum, None),
-        case("B only, 2 h (kasdin)", noise(0.0, b, 0.0), 2.0, Kasdin, None),
+        case(
+            "B only, 2 h (markov)",
+            noise(0.0, b, 0.0),
+            2.0,
+            MarkovSum,
+            None,
+        ),
+        case(
+            "B only, 2 h (kasdin)",
+            noise(0.0, b, 0.0),
+            2.0,
+            Kasdin,
+            None,
+        ),
         case("K only, 2 h", noise(0.0, 0.0, k), 2.0, MarkovSum, None),
         case("tactical N+B+K, 2 h", noise(n, b, k), 2.0, MarkovSum, None),
-        case("tactical N+B+K, 12 h", noise(n, b, k), 12.0, MarkovSum, None),
+        case(
+            "tactical N+B+K, 12 h",
+            noise(n, b, k),
+            12.0,
+            MarkovSum,
+            None,
+        ),
         case(
             "navigation N+B, 12 h",
             noise(0.0007 * DEG / HOUR.sqrt(), 0.003 * DEG / HOUR, 0.0),
@@ -114,6 +135,8 @@ fn slot(t: NoiseType) -> usize {
 struct Outcome {
     /// fitted/true and interval held, per true term (fixed terms)
     fixed: Vec<(f64, bool)>,
+    /// the same by generalized least squares
+    gls: Vec<(f64, bool)>,
     /// the selection fitted an absent term, per term N, B, K
     spurious: [bool; 5],
     /// the selection dropped a present term
@@ -161,6 +184,9 @@ fn run_case(case: &Case, seeds: u64) -> String {
     fixed_options.bandwidth = case.filter;
     let mut select_options = NoiseOptions::new(false, false);
     select_options.bandwidth = case.filter;
+    let mut gls_options = fixed_options.clone();
+    gls_options.method = Method::Gls;
+    let gls = NoiseIdentifier::new(gls_options);
     let fixed = NoiseIdentifier::new(fixed_options);
     let select = NoiseIdentifier::new(select_options);
     let outcomes: Vec<Outcome> = (0..seeds)
@@ -175,6 +201,7 @@ fn run_case(case: &Case, seeds: u64) -> String {
             let f = fixed.identify(&avar).expect("fixed fit");
             let fit_s = start.elapsed().as_secs_f64();
             let s = select.identify(&avar).expect("selection");
+            let g = gls.identify(&avar).expect("generalized least squares");
             let mut o = Outcome {
                 sim_s,
                 fit_s,
@@ -182,10 +209,11 @@ fn run_case(case: &Case, seeds: u64) -> String {
             };
             for &t in &present {
                 let v = value(&truth, t);
-                let held = |id: &cvgspec::analysis::random_drift::NoiseIdentification| {
+                let held = |id: &NoiseIdentification| {
                     id.intervals[slot(t)].is_some_and(|(lo, hi)| lo <= v && v <= hi)
                 };
                 o.fixed.push((value(&f.fit, t) / v, held(&f)));
+                o.gls.push((value(&g.fit, t) / v, held(&g)));
                 o.selected_cover.push(held(&s));
             }
             for (t, _) in SYMBOLS {
@@ -209,8 +237,10 @@ fn run_case(case: &Case, seeds: u64) -> String {
         let sd = (ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
         let covered = outcomes.iter().filter(|o| o.fixed[i].1).count();
         let selected = outcomes.iter().filter(|o| o.selected_cover[i]).count();
+        let gls_mean = outcomes.iter().map(|o| o.gls[i].0).sum::<f64>() / n;
+        let gls_covered = outcomes.iter().filter(|o| o.gls[i].1).count();
         cells.push(format!(
-            "{sym} {mean:.3} ± {:.3}, {covered}/{} (sel. {selected})",
+            "{sym} {mean:.3} ± {:.3}, {covered}/{} (sel. {selected}; gls {gls_mean:.3}, {gls_covered})",
             sd / n.sqrt(),
             outcomes.len()
         ));
@@ -260,7 +290,7 @@ fn main() {
         .ok()
         .map(|s| s.split(',').map(|c| c.trim().to_owned()).collect());
     println!(
-        "noise identification over {seeds} seeds per case, 100 Hz; cell: fitted/true mean ± its standard error, seeds whose 95 % interval held the truth with the true terms fixed (and with the default selection)"
+        "noise identification over {seeds} seeds per case, 100 Hz; cell: fitted/true mean ± its standard error, seeds whose 95 % interval held the truth with the true terms fixed (and with the default selection; and by generalized least squares, true terms fixed: mean, seeds held)"
     );
     println!();
     println!(

@@ -123,14 +123,14 @@ fn pair(a: usize, ta: usize, b: usize, tb: usize, tau0: f64) -> PairBasis {
     let coarse = (b / BLOCKS).max(1) as i64;
     // the kinks of g lie at h = i·a − j·b: around each j, a window of the shorter cluster's scale
     let (ai, bi) = (a as i64, b as i64);
-    let windows: Vec<(i64, i64)> = (0..3).map(|j| (-j * bi - 2 * ai, -j * bi + 4 * ai)).collect();
+    let windows: Vec<(i64, i64)> = (0..3)
+        .map(|j| (-j * bi - 2 * ai, -j * bi + 4 * ai))
+        .collect();
     let mut h = lo;
     while h <= hi {
         let in_window = windows.iter().any(|&(s, e)| h >= s && h < e);
         let mut step = if in_window { fine } else { coarse };
-        if !in_window
-            && let Some(next) = windows.iter().map(|w| w.0).filter(|&s| s > h).min()
-        {
+        if !in_window && let Some(next) = windows.iter().map(|w| w.0).filter(|&s| s > h).min() {
             step = step.min(next - h);
         }
         step = step.min(hi + 1 - h).max(1);

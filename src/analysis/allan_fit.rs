@@ -180,10 +180,9 @@ impl fmt::Display for FitError {
             FitError::Significance(a) => {
                 write!(f, "significance level {a} is not between 0 and 0.5")
             }
-            FitError::TauRange(lo, hi) => write!(
-                f,
-                "the tau range {lo} s .. {hi} s is empty or not positive"
-            ),
+            FitError::TauRange(lo, hi) => {
+                write!(f, "the tau range {lo} s .. {hi} s is empty or not positive")
+            }
         }
     }
 }

@@ -72,9 +72,45 @@ impl TermChoice {
         TermChoice::Select(t)
     }
 
-    fn terms(&self) -> &[NoiseType] {
+    /// The terms listed.
+    pub fn terms(&self) -> &[NoiseType] {
         match self {
             TermChoice::Select(t) | TermChoice::Fixed(t) => t,
+        }
+    }
+}
+
+/// The estimator of the coefficient squares from the Allan variance points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// IEEE 952 Annex C fit: weighted non-negative least squares, weights from the model variance
+    /// and EDF of each point ([`super::allan_fit`]); covariance P·Σ·Pᵀ.
+    Wls,
+    /// Generalized least squares with the joint covariance Σ of the points across τ at the current
+    /// fit (the best linear unbiased estimator of Vaccaro & Zaki, IEEE Trans. Instrum. Meas. 61(5),
+    /// 2012), started from the weighted fit and iterated; a term that comes out negative is set to
+    /// zero (and dropped); covariance (AᵀΣ⁻¹A)⁻¹.
+    Gls,
+}
+
+impl Method {
+    /// The method's name as the command line spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Wls => "wls",
+            Method::Gls => "gls",
+        }
+    }
+
+    /// What the method is, for the output.
+    pub fn description(self) -> &'static str {
+        match self {
+            Method::Wls => {
+                "IEEE 952 Allan variance fit (weighted non-negative least squares, intervals from the joint covariance across tau)"
+            }
+            Method::Gls => {
+                "generalized least squares on the Allan variance with its joint covariance across tau"
+            }
         }
     }
 }
@@ -82,6 +118,8 @@ impl TermChoice {
 /// The settings of a noise identification (what the supplier and user agree, 12.11.4).
 #[derive(Clone, Debug, PartialEq)]
 pub struct NoiseOptions {
+    /// The estimator.
+    pub method: Method,
     /// The terms.
     pub terms: TermChoice,
     /// Confidence level of the intervals.
@@ -94,6 +132,9 @@ pub struct NoiseOptions {
     pub tau_max: Option<f64>,
     /// The 5.3.11 bandwidth (Hz), if stated.
     pub bandwidth: Option<f64>,
+    /// The stated sample interval T0 (s) the default τ range counts from, when the curve comes from
+    /// a record thinned to a longer interval (the drift bench); otherwise the curve's own.
+    pub sample_interval: Option<f64>,
 }
 
 impl NoiseOptions {
@@ -101,12 +142,14 @@ impl NoiseOptions {
     /// the τ range from the sample interval.
     pub fn new(ramp: bool, quantization: bool) -> NoiseOptions {
         NoiseOptions {
+            method: Method::Wls,
             terms: TermChoice::candidates(ramp, quantization),
             confidence: 0.95,
             significance: 0.01,
             tau_min: None,
             tau_max: None,
             bandwidth: None,
+            sample_interval: None,
         }
     }
 }
@@ -135,7 +178,10 @@ impl fmt::Display for TauRule {
                 "from {FIRST_CLUSTER} sample intervals: the first octaves depart from the textbook slopes in any band-limited record"
             ),
             TauRule::Quantization => {
-                write!(f, "from the sample interval: Q shows only at the shortest tau")
+                write!(
+                    f,
+                    "from the sample interval: Q shows only at the shortest tau"
+                )
             }
             TauRule::Bandwidth(hz) => write!(
                 f,
@@ -254,17 +300,20 @@ impl NoiseIdentifier {
                 local = CovarianceBasis::new(avar.samples, avar.tau0, &clusters);
                 &local
             }
-            None => self.basis.get_or_init(|| {
-                CovarianceBasis::new(avar.samples, avar.tau0, &clusters)
-            }),
+            None => self
+                .basis
+                .get_or_init(|| CovarianceBasis::new(avar.samples, avar.tau0, &clusters)),
         };
         let critical = normal_quantile(1.0 - o.significance);
         let mut active = candidates;
         let mut dropped = Vec::new();
         let (fit, cov) = loop {
-            let fit = fit_selected_coefficients(&curve, &active)?.fit;
+            let wls = fit_selected_coefficients(&curve, &active)?.fit;
+            let (fit, cov) = match o.method {
+                Method::Wls => (wls, coefficient_covariance(&curve, &wls, basis)),
+                Method::Gls => generalized_least_squares(&curve, wls, basis),
+            };
             let squares = fit.squares();
-            let cov = coefficient_covariance(&curve, &fit, basis);
             let mut weakest: Option<(usize, f64)> = None;
             let mut zeros = Vec::new();
             for (pos, t) in active.iter().enumerate() {
@@ -355,10 +404,11 @@ impl NoiseIdentifier {
             return Err(FitError::TauRange(0.0, tau_max));
         }
         let q = o.terms.terms().contains(&NoiseType::Quantization);
+        let tau0 = o.sample_interval.unwrap_or(avar.tau0);
         let (mut tau_min, mut rule) = if q {
-            (avar.tau0, TauRule::Quantization)
+            (tau0, TauRule::Quantization)
         } else {
-            (FIRST_CLUSTER as f64 * avar.tau0, TauRule::FirstOctaves)
+            (FIRST_CLUSTER as f64 * tau0, TauRule::FirstOctaves)
         };
         if let Some(f) = o.bandwidth.filter(|f| *f > 0.0 && f.is_finite()) {
             let t = BANDWIDTH_CYCLES / f;
@@ -397,6 +447,62 @@ fn in_range(tau: f64, lo: f64, hi: f64) -> bool {
 
 fn index(t: NoiseType) -> usize {
     TERMS.iter().position(|x| *x == t).unwrap_or(0)
+}
+
+/// Refits of the generalized least squares, each with Σ at the previous fit.
+const GLS_ITERATIONS: usize = 3;
+
+/// [`Method::Gls`] from the weighted fit `start`: ĉ = (AᵀΣ⁻¹A)⁻¹AᵀΣ⁻¹σ̂² over the terms fitted
+/// positive, solved in the whitened form (rows divided by √Σ_ii, then by the Cholesky factor of the
+/// correlation matrix, so the wide range of the points' variances costs no precision); a negative
+/// term is set to zero and the rest refitted. Returns the fit and Var(ĉ_j).
+fn generalized_least_squares(
+    curve: &AllanVariance,
+    start: DriftCoefficients,
+    basis: &CovarianceBasis,
+) -> (DriftCoefficients, Option<[f64; 5]>) {
+    let rows = curve.points.len();
+    let mut fit = start;
+    let mut var = None;
+    for _ in 0..GLS_ITERATIONS {
+        let squares = fit.squares();
+        let cols: Vec<usize> = (0..5).filter(|&j| squares[j] > 0.0).collect();
+        if cols.is_empty() || cols.len() > rows {
+            return (fit, None);
+        }
+        let sigma = DMatrix::from_fn(rows, rows, |i, j| basis.covariance(&squares, i, j));
+        let sd: Vec<f64> = (0..rows).map(|i| sigma[(i, i)].max(0.0).sqrt()).collect();
+        if sd.iter().any(|v| !(*v > 0.0)) {
+            return (fit, var);
+        }
+        let corr = DMatrix::from_fn(rows, rows, |i, j| sigma[(i, j)] / (sd[i] * sd[j]));
+        let Some(chol) = corr.cholesky() else {
+            return (fit, var);
+        };
+        let mut a = DMatrix::from_fn(rows, cols.len(), |i, k| {
+            term_basis(curve.points[i].tau)[cols[k]] / sd[i]
+        });
+        let mut y = DVector::from_fn(rows, |i, _| curve.points[i].avar / sd[i]);
+        chol.l().solve_lower_triangular_mut(&mut a);
+        chol.l().solve_lower_triangular_mut(&mut y);
+        let norms: Vec<f64> = (0..cols.len()).map(|k| a.column(k).norm()).collect();
+        for (k, s) in norms.iter().enumerate() {
+            a.column_mut(k).unscale_mut(*s);
+        }
+        let Some(inverse) = (a.transpose() * &a).try_inverse() else {
+            return (fit, var);
+        };
+        let x = &inverse * a.transpose() * y;
+        let mut c = [0.0; 5];
+        let mut v = [0.0; 5];
+        for (k, &j) in cols.iter().enumerate() {
+            c[j] = (x[k] / norms[k]).max(0.0);
+            v[j] = inverse[(k, k)] / (norms[k] * norms[k]);
+        }
+        fit = DriftCoefficients::from_squares(c);
+        var = Some(v);
+    }
+    (fit, var)
 }
 
 /// Var(ĉ_j) of each coefficient square, from Cov(ĉ) = P·Σ·Pᵀ, P = (AᵀWA)⁻¹AᵀW over the fitted terms,

@@ -19,9 +19,9 @@ use crate::analysis::allan::{
 use crate::analysis::allan_fit::{DriftCoefficients, FitError};
 use crate::analysis::bias::{Orientation, drift_bias};
 use crate::analysis::confidence::{NoiseType, variance_interval};
-use crate::analysis::random_drift::{NoiseIdentifier, NoiseOptions, TermChoice};
 use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use crate::analysis::psd::{Sided, welch_psd};
+use crate::analysis::random_drift::{Method, NoiseIdentifier, NoiseOptions, TermChoice};
 use crate::analysis::scale_factor::{RateMeasurement, scale_factor};
 use crate::data::csv::{CsvTable, parse_csv};
 use crate::data::raw::{RawError, RawFormat, read_raw};
@@ -31,6 +31,10 @@ use crate::quantity::{Dimension, Quantity, Unit};
 /// The settings of the noise identification (`analysis::random_drift::NoiseOptions`).
 #[derive(Debug, Args)]
 struct NoiseArgs {
+    /// The estimator: `wls`, the IEEE 952 weighted fit, or `gls`, generalized least squares with
+    /// the joint covariance of the points across τ.
+    #[arg(long, value_enum, default_value_t = MethodArg::Wls)]
+    method: MethodArg,
     /// Confidence level of the intervals.
     #[arg(long, default_value_t = 0.95)]
     confidence: f64,
@@ -57,6 +61,12 @@ struct NoiseArgs {
     /// The gyro's 5.3.11 bandwidth, e.g. `30 Hz`: the fit reads τ ≥ 10/f.
     #[arg(long)]
     bandwidth: Option<String>,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum MethodArg {
+    Wls,
+    Gls,
 }
 
 /// Reduce gyro test data as the Part II results subclauses prescribe.
@@ -441,6 +451,7 @@ struct AllanJson {
 #[derive(Serialize)]
 struct NoiseJson {
     method: &'static str,
+    method_description: &'static str,
     terms_fitted: Vec<&'static str>,
     terms_dropped: Vec<DroppedJson>,
     significance: f64,
@@ -515,6 +526,10 @@ fn parse_taus(text: &str) -> Result<TauSet, Failure> {
 /// The noise options of the command line.
 fn noise_options(args: &NoiseArgs) -> Result<NoiseOptions, Failure> {
     let mut o = NoiseOptions::new(args.ramp, args.quantization);
+    o.method = match args.method {
+        MethodArg::Wls => Method::Wls,
+        MethodArg::Gls => Method::Gls,
+    };
     o.confidence = args.confidence;
     o.significance = args.significance;
     if let Some(list) = &args.terms {
@@ -597,7 +612,8 @@ fn allan(input: &SampleInput, taus: &str, args: &NoiseArgs) -> Result<String, Fa
         None => (zero, zero, vec![1.0; avar.points.len()], [None; 5]),
     };
     let noise = NoiseJson {
-        method: "IEEE 952 Allan variance fit (weighted non-negative least squares, intervals from the joint covariance across tau)",
+        method: options.method.name(),
+        method_description: options.method.description(),
         terms_fitted: identified
             .iter()
             .flat_map(|f| f.terms.iter().map(|t| t.symbol()))
@@ -613,12 +629,13 @@ fn allan(input: &SampleInput, taus: &str, args: &NoiseArgs) -> Result<String, Fa
             .collect(),
         significance: options.significance,
         tau_min_s: identified.as_ref().map_or(0.0, |f| f.tau_range.0),
-        tau_max_s: identified
-            .as_ref()
-            .map_or(0.0, |f| f.tau_range.1.min(avar.points.last().map_or(0.0, |p| p.tau))),
-        tau_rule: identified
-            .as_ref()
-            .map_or_else(|| "no variance to fit".to_owned(), |f| f.tau_rule.to_string()),
+        tau_max_s: identified.as_ref().map_or(0.0, |f| {
+            f.tau_range.1.min(avar.points.last().map_or(0.0, |p| p.tau))
+        }),
+        tau_rule: identified.as_ref().map_or_else(
+            || "no variance to fit".to_owned(),
+            |f| f.tau_rule.to_string(),
+        ),
     };
     let mut ci_low = Vec::new();
     let mut ci_high = Vec::new();
@@ -671,7 +688,7 @@ fn allan(input: &SampleInput, taus: &str, args: &NoiseArgs) -> Result<String, Fa
         );
     }
     let n = &out.noise;
-    let _ = writeln!(s, "fit: {}", n.method);
+    let _ = writeln!(s, "fit ({}): {}", n.method, n.method_description);
     let _ = writeln!(
         s,
         "  tau {:.6e} s .. {:.6e} s ({})",
@@ -705,10 +722,7 @@ fn allan(input: &SampleInput, taus: &str, args: &NoiseArgs) -> Result<String, Fa
         ("Q", &out.fit.Q, &out.read_off.Q),
     ] {
         let ci = match (f.ci_low, f.ci_high) {
-            (Some(lo), Some(hi)) => format!(
-                "   {:.0}% [{lo:.6e}, {hi:.6e}]",
-                confidence * 100.0
-            ),
+            (Some(lo), Some(hi)) => format!("   {:.0}% [{lo:.6e}, {hi:.6e}]", confidence * 100.0),
             _ => String::new(),
         };
         let _ = writeln!(

@@ -385,9 +385,8 @@ impl Simulation {
         let bandwidth = c.bandwidth.is_some() && matches!(scene, Scene::TransferFunction { .. });
         // 5.3.11: the sensor's own noise leaves through the same dynamics as its rate signal, so a
         // drift run of a band-limited gyro sees its random drift low-pass filtered
-        let filtered_drift = c.bandwidth.is_some()
-            && !c.noise.is_empty()
-            && matches!(scene, Scene::Drift { .. });
+        let filtered_drift =
+            c.bandwidth.is_some() && !c.noise.is_empty() && matches!(scene, Scene::Drift { .. });
         let samples: usize = segments.iter().map(|s| s.1).sum();
         let planned = plan
             .filter(|p| p.samples() == samples)

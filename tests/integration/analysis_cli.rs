@@ -395,7 +395,11 @@ fn bandwidth_sets_the_tau_range_and_terms_fix_the_set() {
         "-o",
         p,
     ]);
-    assert!(sim.status.success(), "{}", String::from_utf8_lossy(&sim.stderr));
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
     assert!(String::from_utf8_lossy(&sim.stdout).contains("bandwidth"));
     let v = json(&run(&[
         "analyze",
@@ -417,12 +421,28 @@ fn bandwidth_sets_the_tau_range_and_terms_fix_the_set() {
     let a0 = v["adev"][0].as_f64().unwrap();
     assert!(a0 * a0 < 0.5 * white_at_tau0, "{a0}");
     assert_eq!(v["noise"]["tau_min_s"], 1.0);
-    assert!(v["noise"]["tau_rule"].as_str().unwrap().contains("bandwidth"));
+    assert!(
+        v["noise"]["tau_rule"]
+            .as_str()
+            .unwrap()
+            .contains("bandwidth")
+    );
     assert_eq!(v["noise"]["terms_fitted"], serde_json::json!(["N"]));
     let n = &v["fit"]["N"];
-    let (lo, hi) = (n["ci_low"].as_f64().unwrap(), n["ci_high"].as_f64().unwrap());
+    let (lo, hi) = (
+        n["ci_low"].as_f64().unwrap(),
+        n["ci_high"].as_f64().unwrap(),
+    );
     assert!(lo <= 0.15 && 0.15 <= hi, "[{lo}, {hi}]");
-    let bad = run(&["analyze", "allan", p, "--sample-rate", "100", "--terms", "N,X"]);
+    let bad = run(&[
+        "analyze",
+        "allan",
+        p,
+        "--sample-rate",
+        "100",
+        "--terms",
+        "N,X",
+    ]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--terms"));
 }

@@ -63,7 +63,11 @@ fn noise_free_curve_gives_the_coefficients_back() {
         .identify(&model_curve(&truth))
         .unwrap();
     assert_eq!(id.terms, nbk());
-    for (fit, want) in [(id.fit.n, truth.n), (id.fit.b, truth.b), (id.fit.k, truth.k)] {
+    for (fit, want) in [
+        (id.fit.n, truth.n),
+        (id.fit.b, truth.b),
+        (id.fit.k, truth.k),
+    ] {
         assert!((fit / want - 1.0).abs() < 1e-9, "{fit} vs {want}");
     }
     for (j, want) in [truth.n, truth.b, truth.k].into_iter().enumerate() {
@@ -146,7 +150,10 @@ fn tau_range_rules() {
     o.tau_min = Some(2.0);
     o.tau_max = Some(1000.0);
     let id = range(o);
-    assert_eq!((id.tau_rule, id.tau_range), (TauRule::Stated, (2.0, 1000.0)));
+    assert_eq!(
+        (id.tau_rule, id.tau_range),
+        (TauRule::Stated, (2.0, 1000.0))
+    );
     // three points at 1, 2, 4 s: 16·τ0 would leave one, so the range widens to all three
     let short = AllanVariance {
         points: curve.points[..3].to_vec(),
@@ -161,10 +168,7 @@ fn tau_range_rules() {
 #[test]
 fn fixed_terms_are_fitted_as_given() {
     let mut o = NoiseOptions::new(false, false);
-    o.terms = TermChoice::Fixed(vec![
-        NoiseType::AngleRandomWalk,
-        NoiseType::BiasInstability,
-    ]);
+    o.terms = TermChoice::Fixed(vec![NoiseType::AngleRandomWalk, NoiseType::BiasInstability]);
     let id = NoiseIdentifier::new(o)
         .identify(&model_curve(&tactical()))
         .unwrap();

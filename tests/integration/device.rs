@@ -171,11 +171,17 @@ fn drift_scene_of_each_example_recovers_n() {
         ]);
         assert_eq!(run.code, 0, "{}: {}", s.file, run.stderr);
         // The tolerance is the fit's own: the 99.9 % interval of N that `analyze allan` reports
-        // (the χ² interval, with its EDF, of σ²(τ) at the τ that determines N best, less the other
-        // fitted terms). A correct simulator and fit leave the stated N outside it with
+        // (the Satterthwaite χ² interval of N² from the fit's covariance, which the joint covariance
+        // of the points across τ gives). A correct simulator and fit leave the stated N outside it with
         // probability 1e-3 per example; a wrong N² of ~10 % (the interval's half-width at 1 h)
         // falls outside.
-        let run = cvgspec(&[
+        // The drift scene passes the random drift through the stated 5.3.11 bandwidth, so the
+        // analysis is told it, as a user would (`--bandwidth`: τ ≥ 10/f).
+        let bandwidth = device(s.file)
+            .coefficients
+            .bandwidth
+            .map(|b| format!("{} Hz", b.natural_frequency));
+        let mut args = vec![
             "analyze",
             "allan",
             out,
@@ -183,7 +189,15 @@ fn drift_scene_of_each_example_recovers_n() {
             "json",
             "--confidence",
             "0.999",
-        ]);
+        ];
+        if let Some(b) = &bandwidth {
+            args.extend(["--bandwidth", b.as_str()]);
+        }
+        // Q is fitted only when asked (5.3.3.2 e) stated, not for analog outputs)
+        if device(s.file).coefficients.noise.q > 0.0 {
+            args.push("--quantization");
+        }
+        let run = cvgspec(&args);
         assert_eq!(run.code, 0, "{}: {}", s.file, run.stderr);
         let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
         let fit = &v["fit"]["N"];

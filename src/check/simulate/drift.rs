@@ -1,27 +1,28 @@
 //! The 12.11 drift run on the bench: N, B, K, R and Q of 5.3.3.2.a–e through the static run of
 //! 12.11.3.1 with the document's record length, orientation and latitude, reduced by the overlapping
 //! Allan variance and the noise identification `analyze allan` runs (12.11.4.1.2 b),
-//! `analysis::random_drift`), with the settings the document implies: N, B, K selected by the
-//! significance test, R a candidate only when 5.3.3.2 d) is stated, Q only when 5.3.3.2 e) is stated
-//! and the output is not analog, and the τ range from the 5.3.11 bandwidth when stated. The device
+//! `analysis::random_drift`), with the settings the document implies: N, B, K fitted as a fixed set
+//! (every stated coefficient is read), R only when 5.3.3.2 d) is stated, Q only when 5.3.3.2 e) is
+//! stated and the output is not analog, and the τ range from the 5.3.11 bandwidth when stated. The device
 //! has every stated limit (the bias and the other noise terms too); the coefficient under test is f ×
 //! its limit.
 //!
 //! Reduction: a record of more than [`MAX_SAMPLES`] samples is simulated at D·τ0 (D a power of
-//! two) and the fit reads the octave cluster times from D·τ0 up. This is exact for N and Q (white
-//! rate and white angle noise at D·τ0 are the D-sample means of those at τ0) and for R, and holds for
-//! B and K at every τ ≫ D·τ0 where they matter. What it loses is the cluster times below D·τ0, so D
-//! stops growing once D·τ0 would pass an eighth of the τ where angle random walk stops dominating
-//! (three octaves of white-noise region stay for the fit to read N from) or, when Q is stated and
-//! dominates at the stated interval, an eighth of the τ below which it dominates, unless the record
-//! would then exceed [`HARD_CAP`] samples.
+//! two) and the fit reads the octave cluster times from D·τ0 up (or from where the identification's
+//! τ range starts on the stated record, 16·τ0 or 10/f of the bandwidth, if that is longer). This is
+//! exact for N and Q (white rate and white angle noise at D·τ0 are the D-sample means of those at
+//! τ0) and for R, and holds for B and K at every τ ≫ D·τ0 where they matter. What it loses is the
+//! cluster times below D·τ0, so D stops growing once D·τ0 would pass an eighth of the τ where angle
+//! random walk stops dominating (three octaves of white-noise region stay for the fit to read N
+//! from) or, when Q is stated and dominates at the stated interval, an eighth of the τ below which
+//! it dominates, unless the record would then exceed [`HARD_CAP`] samples.
 
-use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
 use std::sync::Arc;
 
+use super::{Bench, BenchError, Candidate, NotSimulated, Trial};
 use crate::analysis::allan::{TauSet, overlapping_allan_variance_owned};
 use crate::analysis::allan_fit::DriftCoefficients;
-use crate::analysis::random_drift::{NoiseIdentifier, NoiseOptions};
+use crate::analysis::random_drift::{NoiseIdentifier, NoiseOptions, TermChoice};
 use crate::check::consistency::read::quantity;
 use crate::device::{Device, SceneParameters};
 use crate::model::{Coefficients, OutputType};
@@ -205,12 +206,18 @@ impl DriftRun {
             String::new()
         };
         let analog = matches!(device.coefficients.output, OutputType::Analog);
+        // a verification reads every stated coefficient, so the stated terms are fitted as a fixed
+        // set (`--terms`): R only when 5.3.3.2 d) is stated, Q only when e) is and the output is
+        // not analog
         let mut options = NoiseOptions::new(ramp, quantization && !analog);
+        options.terms = TermChoice::Fixed(options.terms.terms().to_vec());
         options.bandwidth = device
             .coefficients
             .bandwidth
             .as_ref()
             .map(|b| b.natural_frequency);
+        // the τ range counts from the stated interval, as `analyze allan` of the stated record would
+        options.sample_interval = Some(tau0);
         let model = format!(
             "random drift {} at the stated limits, the one under test at f × its limit{reduced}",
             device.coefficients.noise.given_symbols().join(", ")
