@@ -166,9 +166,9 @@ fn pair(a: usize, ta: usize, b: usize, tb: usize, tau0: f64) -> PairBasis {
         let g = cross(hf, af, bf, tau0, true);
         out.l[3] += c * gq;
         out.s[3][3] += 2.0 * c * gq * gq;
-        for j in 0..3 {
-            out.s[3][j] += 2.0 * c * gq * g[j];
-            out.s[j][3] += 2.0 * c * gq * g[j];
+        for (j, gj) in g.iter().enumerate() {
+            out.s[3][j] += 2.0 * c * gq * gj;
+            out.s[j][3] += 2.0 * c * gq * gj;
         }
     }
     let (tau_a, tau_b) = (af * tau0, bf * tau0);

@@ -400,7 +400,7 @@ impl NoiseIdentifier {
             }
             return Ok((t, tau_max, TauRule::Stated));
         }
-        if !(tau_max > 0.0) {
+        if tau_max.is_nan() || tau_max <= 0.0 {
             return Err(FitError::TauRange(0.0, tau_max));
         }
         let q = o.terms.terms().contains(&NoiseType::Quantization);
@@ -472,7 +472,7 @@ fn generalized_least_squares(
         }
         let sigma = DMatrix::from_fn(rows, rows, |i, j| basis.covariance(&squares, i, j));
         let sd: Vec<f64> = (0..rows).map(|i| sigma[(i, i)].max(0.0).sqrt()).collect();
-        if sd.iter().any(|v| !(*v > 0.0)) {
+        if sd.iter().any(|v| v.is_nan() || *v <= 0.0) {
             return (fit, var);
         }
         let corr = DMatrix::from_fn(rows, rows, |i, j| sigma[(i, j)] / (sd[i] * sd[j]));
