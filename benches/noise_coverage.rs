@@ -4,7 +4,7 @@
 //! bandwidth (second-order low pass, ζ = 1/√2, `simulate --filter`).
 //!
 //! `cargo bench --locked --bench noise_coverage` prints the table (markdown). `NOISE_SEEDS` sets the
-//! seeds per case (default 200), `NOISE_CASES` a comma-separated subset of case names. Each seed is
+//! seeds per case (default 200), `NOISE_CASES` a semicolon-separated subset of case names. Each seed is
 //! one record (seed s, trial 0), reduced three times: with the true terms fixed (`--terms`), which measures
 //! the estimator and its intervals, and with the default selection, which counts the absent terms it
 //! fits and the present ones it drops, and once more by generalized least squares with the true
@@ -288,7 +288,7 @@ fn main() {
         .unwrap_or(200);
     let only: Option<Vec<String>> = std::env::var("NOISE_CASES")
         .ok()
-        .map(|s| s.split(',').map(|c| c.trim().to_owned()).collect());
+        .map(|s| s.split(';').map(|c| c.trim().to_owned()).collect());
     println!(
         "noise identification over {seeds} seeds per case, 100 Hz; cell: fitted/true mean ± its standard error, seeds whose 95 % interval held the truth with the true terms fixed (and with the default selection; and by generalized least squares, true terms fixed: mean, seeds held)"
     );
