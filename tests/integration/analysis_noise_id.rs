@@ -6,7 +6,7 @@
 use cvgspec::analysis::allan::{AllanPoint, AllanVariance, TauSet, overlapping_allan_variance};
 use cvgspec::analysis::allan_fit::DriftCoefficients;
 use cvgspec::analysis::confidence::NoiseType;
-use cvgspec::analysis::random_drift::{NoiseIdentifier, NoiseOptions, TauRule, TermChoice};
+use cvgspec::analysis::random_drift::{Method, NoiseIdentifier, NoiseOptions, TauRule, TermChoice};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -81,6 +81,29 @@ fn noise_free_curve_gives_the_coefficients_back() {
 /// The fit divides the curve by its scale: an Allan variance 1e-290 … 1e300 times another (the
 /// record scaled by 1e-145 … 1e150; below 1e-290 this curve's smallest point, 7e-12 (rad/s)², would
 /// turn subnormal) gives the same terms and coefficients scaled by the square root.
+/// Generalized least squares on exact data is exact too (any weighting solves a consistent system).
+#[test]
+fn generalized_least_squares_gives_a_noise_free_curve_back() {
+    let truth = tactical();
+    let mut o = NoiseOptions::new(false, false);
+    o.method = Method::Gls;
+    let id = NoiseIdentifier::new(o)
+        .identify(&model_curve(&truth))
+        .unwrap();
+    assert_eq!(id.terms, nbk());
+    for (fit, want) in [
+        (id.fit.n, truth.n),
+        (id.fit.b, truth.b),
+        (id.fit.k, truth.k),
+    ] {
+        assert!((fit / want - 1.0).abs() < 1e-9, "{fit} vs {want}");
+    }
+    for (j, want) in [truth.n, truth.b, truth.k].into_iter().enumerate() {
+        let (lo, hi) = id.intervals[j].unwrap();
+        assert!(lo < want && want < hi, "{j}: [{lo}, {hi}] {want}");
+    }
+}
+
 #[test]
 fn coefficients_follow_the_record_scale() {
     let curve = model_curve(&tactical());
