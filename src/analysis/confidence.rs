@@ -28,6 +28,19 @@ pub enum NoiseType {
     RateRamp,
 }
 
+impl NoiseType {
+    /// The coefficient's symbol (5.3.3.2 a)–e)).
+    pub fn symbol(self) -> &'static str {
+        match self {
+            NoiseType::AngleRandomWalk => "N",
+            NoiseType::BiasInstability => "B",
+            NoiseType::RateRandomWalk => "K",
+            NoiseType::RateRamp => "R",
+            NoiseType::Quantization => "Q",
+        }
+    }
+}
+
 /// Equivalent degrees of freedom of the overlapping Allan variance of M rate samples at cluster size n.
 pub fn edf(noise: NoiseType, samples: usize, n: usize) -> f64 {
     let big_n = samples as f64 + 1.0;
@@ -40,7 +53,7 @@ pub fn edf(noise: NoiseType, samples: usize, n: usize) -> f64 {
         }
         NoiseType::BiasInstability => {
             if n == 1 {
-                2.0 * (big_n - 2.0) / (2.3 * big_n - 4.9)
+                2.0 * (big_n - 2.0).powi(2) / (2.3 * big_n - 4.9)
             } else {
                 5.0 * big_n * big_n / (4.0 * m * (big_n + 3.0 * m))
             }
@@ -111,8 +124,8 @@ pub fn chi_square_quantile(p: f64, nu: f64) -> f64 {
 }
 
 /// The standard normal quantile by Acklam's rational approximation (relative error < 1.2e-9),
-/// used only as the starting point of the χ² bisection.
-fn normal_quantile(p: f64) -> f64 {
+/// the starting point of the χ² bisection and the critical value of a significance test.
+pub(crate) fn normal_quantile(p: f64) -> f64 {
     const A: [f64; 6] = [
         -3.969683028665376e1,
         2.209460984245205e2,
@@ -260,6 +273,14 @@ mod tests {
         let q = chi_square_quantile(0.975, nu);
         let approx = nu + 1.959_964 * (2.0 * nu).sqrt();
         assert!((q - approx).abs() < 1e-5 * nu, "{q} vs {approx}");
+    }
+
+    #[test]
+    fn flicker_fm_edf_at_unit_cluster_is_sp1065() {
+        // SP 1065 §5.2.4, flicker FM at m = 1: 2(N − 2)²/(2.3N − 4.9); M = 100 rate samples, N = 101:
+        // 2·99²/(2.3·101 − 4.9) = 19602/227.4 = 86.2005 (by hand)
+        let v = edf(NoiseType::BiasInstability, 100, 1);
+        assert!((v - 86.2005).abs() < 1e-4, "{v}");
     }
 
     #[test]

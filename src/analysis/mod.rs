@@ -2,6 +2,7 @@
 //! samples in SI units (rad/s, s) that return typed results and typed errors.
 
 pub mod allan;
+pub mod allan_covariance;
 pub mod allan_fit;
 pub mod bias;
 pub(crate) mod compensated;
@@ -9,6 +10,7 @@ pub mod confidence;
 pub mod line;
 pub mod misalignment;
 pub mod psd;
+pub mod random_drift;
 pub mod scale_factor;
 pub mod sensitivity;
 
