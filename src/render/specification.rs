@@ -291,7 +291,7 @@ pub fn project_parameters(stated: &Stated<'_>, clause: &str) -> Vec<Block> {
 pub fn serves(id: &str) -> Option<&str> {
     let rest = id.strip_prefix("X.")?;
     let (clause, _) = rest.rsplit_once('.')?;
-    if clause == "document" || clause == "5.1" {
+    if clause == "document" || id == "X.5.1.mode" || id == "X.5.1.output" {
         return None;
     }
     Some(clause)

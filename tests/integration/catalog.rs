@@ -752,10 +752,14 @@ fn every_sentence_names_each_blank_of_its_clause_once() {
     }
     let cat = catalog();
     for c in &cat.clauses {
+        // Part I clauses with blanks have a sentence; so do the four without blanks whose
+        // requirement carries a "shall" of its own (5.2.1, 6.2.1, 6.2.2.3, 6.2.2.4).
+        let shall_without_blanks = ["5.2.1", "6.2.1", "6.2.2.3", "6.2.2.4"];
         assert_eq!(
             c.sentence.is_some(),
-            c.part == Part::I && !c.blanks.is_empty(),
-            "{}: a sentence exactly for the Part I clauses with blanks",
+            c.part == Part::I
+                && (!c.blanks.is_empty() || shall_without_blanks.contains(&c.id.as_str())),
+            "{}: a sentence exactly for the Part I clauses with blanks or a shall",
             c.id
         );
         let Some(s) = &c.sentence else { continue };

@@ -7,7 +7,16 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::common;
-use super::render::{clause_sections, render_into, unescape};
+use super::render::{render_into, unescape};
+
+/// The Markdown split at its headings (a heading the writer's text escaped is not one), each
+/// section's escapes undone.
+fn clause_sections(md: &str) -> BTreeMap<String, String> {
+    super::render::clause_sections(md)
+        .into_iter()
+        .map(|(k, v)| (k, unescape(&v)))
+        .collect()
+}
 
 /// The example specifications and the writer-text fixture.
 fn documents() -> Vec<PathBuf> {
@@ -58,8 +67,8 @@ fn every_written_word_appears_in_its_own_clause() {
         let spec = cvgspec::spec::load("x", &bytes, Default::default())
             .spec
             .unwrap();
-        let spec_sections = clause_sections(&unescape(&r.spec_md));
-        let proc_sections = clause_sections(&unescape(&r.proc_md));
+        let spec_sections = clause_sections(&r.spec_md);
+        let proc_sections = clause_sections(&r.proc_md);
         let section = |id: &str| -> String {
             let part_two = id
                 .split('.')
@@ -211,7 +220,7 @@ const REFERENCES: [(&str, &str); 55] = [
     ("12.10.4", "5.3.2.1.1"),
     ("12.11.3.2", "5.3.3.1.1 b)"),
     ("12.11.4.1.1", "5.3.3.1.1 a)"),
-    ("12.11.4.1.2", "5.3.3.2 a)"),
+    ("12.11.4.1.2", "5.3.3.2 a), 5.3.3.2 b) and 5.3.3.2 c)"),
     ("12.11.4.2", "5.3.3.1.1 b)"),
     ("12.11.4.3.1", "5.3.3.1.2 b)"),
     ("12.11.4.3.2", "5.3.3.1.2 d)"),
@@ -262,7 +271,7 @@ fn clause_references_name_what_their_blank_asks_for() {
     let dir = tempfile::tempdir().unwrap();
     let path = common::root().join("examples/tactical-mems-digital.yaml");
     let r = render(&path, dir.path(), &["--format", "md"]);
-    let sections = clause_sections(&unescape(&r.proc_md));
+    let sections = clause_sections(&r.proc_md);
     let not_applicable = ["5.3.5", "5.3.3.1.2 d)"];
     let mut checked = 0;
     for (clause, expected) in REFERENCES {
@@ -298,7 +307,7 @@ fn every_reference_of_every_example_is_resolved_or_says_why_not() {
     for path in documents() {
         let out = dir.path().join(path.file_stem().unwrap());
         let r = render(&path, &out, &["--format", "md"]);
-        let sections = clause_sections(&unescape(&r.proc_md));
+        let sections = clause_sections(&r.proc_md);
         for (clause, expected) in REFERENCES {
             let Some(text) = sections.get(clause) else {
                 continue;
@@ -405,7 +414,7 @@ fn values_are_typeset_and_no_input_syntax_leaks() {
     let dir = tempfile::tempdir().unwrap();
     let path = common::root().join("examples/tactical-mems-digital.yaml");
     let r = render(&path, dir.path(), &[]);
-    let spec = clause_sections(&unescape(&r.spec_md));
+    let spec = clause_sections(&r.spec_md);
     // The example writes "±" as `sign: plus-minus` and `limit: 25 deg/h`; -40 .. 85 degC; 1e-9 s.
     assert!(
         spec["5.3.3.1.1"].contains("within ±25 °/h"),
@@ -453,11 +462,15 @@ fn values_are_typeset_and_no_input_syntax_leaks() {
                 "X.11",
                 "5.3.3.2.a",
                 "5.3.3.1.2.b",
-                "e-9",
                 "Groups the subclauses",
                 "Includes the test method",
                 "How the results of",
             ] {
+                assert!(
+                    !exponent(&body),
+                    "{} {name}: an e-notation number",
+                    doc.display()
+                );
                 assert!(
                     !body.contains(leak),
                     "{} {name}: `{leak}` printed: …{}…",
@@ -495,6 +508,18 @@ fn without_writer_text(html: &str) -> String {
         .filter(|l| !l.starts_with("<tr"))
         .collect::<Vec<_>>()
         .join("\n")
+}
+
+/// Whether the text holds a number in e-notation ("1e-9", "2.5E6").
+fn exponent(s: &str) -> bool {
+    let b = s.as_bytes();
+    (1..b.len().saturating_sub(1)).any(|i| {
+        matches!(b[i], b'e' | b'E')
+            && b[i - 1].is_ascii_digit()
+            && (b[i + 1].is_ascii_digit()
+                || (matches!(b[i + 1], b'-' | b'+')
+                    && b.get(i + 2).is_some_and(u8::is_ascii_digit)))
+    })
 }
 
 fn around<'a>(s: &'a str, what: &str) -> &'a str {
