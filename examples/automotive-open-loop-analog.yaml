@@ -126,7 +126,6 @@ requirements:
     errors:
       linearity:
         of_full_scale: 0.3 %
-        of_output: 0.5 %
         statistic: maximum
       asymmetry:
         limit: 0.3 %
@@ -199,12 +198,10 @@ requirements:
       cross_axis:
         limit: 100 (deg/h)/(g^2/Hz)
       pickoff_asymmetry:
-        # The clause holds an open-loop and a whole-angle limit together and a release needs both;
-        # the open-loop limit is therefore stated as the writer-added requirement R-1 below.
-        applicable: false
-        reason: >-
-          Only the open-loop half applies to this gyro; it is stated as requirement R-1 (angle random
-          walk sensitivity to broadband vibration through pickoff asymmetry).
+        # Only the open-loop half applies to an open-loop gyro; the whole-angle half stays empty.
+        open_loop:
+          limit: 0.5 (deg/sqrt(h))/(g/sqrt(Hz))
+          frequency_range: 20 .. 2000 Hz
       other:
         remarks: Supply ripple of 50 mV peak-to-peak, 1 Hz to 100 kHz, shall not change the bias by more than 20 deg/h.
     random:
@@ -308,41 +305,9 @@ requirements:
     grounding:
       remarks: Lid and die attach on the single GND pin; no separate chassis return.
     output_signals:
-      # Figure 2 wave shape of the response of RATE to the self-test pulse (ST1 high for 50 ms):
-      # V1 is the null output, V4 the self-test deflection, at a 100 ms check period.
-      wave_shape:
-        v1:
-          maximum: 2.6 V
-          minimum: 2.4 V
-        v2:
-          maximum: 3.4 V
-        v3:
-          minimum: 1.6 V
-        v4:
-          maximum: 3.1 V
-          minimum: 2.7 V
-        v5:
-          maximum: 2.7 V
-        tr:
-          maximum: 10e-3 s
-          minimum: 1e-3 s
-        tf:
-          maximum: 10e-3 s
-          minimum: 1e-3 s
-        t1:
-          maximum: 8e-3 s
-          minimum: 0 s
-        t2:
-          maximum: 52e-3 s
-          minimum: 48e-3 s
-        t1_t2:
-          maximum: 17 %
-        period:
-          maximum: 105e-3 s
-          minimum: 95e-3 s
-        t2_period:
-          maximum: 55 %
-          minimum: 45 %
+      remarks: >-
+        One analog rate voltage on RATE, ratio-free, 2.5 V at zero rate, with a self-test input ST1.
+        The gyro has no pulse-type output, so the Figure 2 wave shape has no value to state.
     temperature_sensors:
       output: 2.5 V ± 0.5 V
       self_heating: 0.2 degC
@@ -712,11 +677,6 @@ tests:
             additional:
               - -40 degC ± 2 degC
               - 85 degC ± 2 degC
-          ramp:
-            stabilization: 30 min
-            start: -40 degC ± 2 degC
-            end: 85 degC
-            rate: 2 degC/min
     measurement_noise:
       classes: [qualification]
     random_drift:
@@ -863,12 +823,6 @@ tests:
   reliability:
     classes: [reliability]
 additional:
-  requirements:
-    - id: R-1
-      title: Vibration sensitivity with pickoff asymmetry (open loop)
-      statement: >-
-        The angle random walk added by broadband random vibration from 20 Hz to 2000 Hz, applied along
-        any axis, shall not exceed 0.5 (deg/sqrt(h))/(g/sqrt(Hz)).
   tests:
     - id: T-1
       title: Angle random walk under broadband vibration
@@ -876,17 +830,16 @@ additional:
         Mount the operating gyro on the shaker; apply flat random vibration of 0.01 g^2/Hz, 20 Hz to
         2000 Hz, along each axis in turn for 30 min; record the output at 1000 Hz and compute the angle
         random walk coefficient of 12.11.4.1.2 with and without vibration. The increase divided by the
-        vibration amplitude spectral density (0.1 g/sqrt(Hz)) shall meet R-1.
-      verifies: [R-1]
+        vibration amplitude spectral density (0.1 g/sqrt(Hz)) shall meet 5.3.3.1.2.l.
+      verifies: ["5.3.3.1.2.l"]
       classes: [qualification]
 project:
   quality_factor: 2000
   bandwidth: 50 Hz
   bandwidth_definition: minus-3-db-gain
-  # The gyro has no digital output; X.5.5.6.word_length and data_rate cannot be left out of a release
-  # (see the branch report), so they state the 24-bit, 1000 Hz acquisition of the analog output.
-  word_length: 24
   output_swing: 0.25 .. 4.75 V
+  # The rate at which the test station samples the analog output (the drift and bench simulations
+  # take their sample interval from it).
   data_rate: 1000 Hz
   latitude: 48.8 deg
   table_rate_accuracy: 100 ppm

@@ -142,7 +142,6 @@ requirements:
     errors:
       linearity:
         of_full_scale: 2 ppm
-        of_output: 5 ppm
         statistic: maximum
       asymmetry:
         limit: 1 ppm
@@ -220,12 +219,10 @@ requirements:
       cross_axis:
         limit: 0.02 (deg/h)/(g^2/Hz)
       pickoff_asymmetry:
-        # The clause holds an open-loop and a whole-angle limit together and a release needs both;
-        # the whole-angle limit is therefore stated as the writer-added requirement R-1 below.
-        applicable: false
-        reason: >-
-          Only the whole-angle half applies to this gyro; it is stated as requirement R-1 (angle white
-          noise sensitivity to broadband vibration through pickoff asymmetry).
+        # Only the whole-angle half applies to a whole-angle gyro; the open-loop half stays empty.
+        whole_angle:
+          limit: 0.001 (deg/sqrt(Hz))/(g/sqrt(Hz))
+          frequency_range: 20 .. 2000 Hz
       other:
         remarks: Supply ripple of 100 mV peak-to-peak, 10 Hz to 100 kHz, shall not change the bias by more than 0.001 deg/h.
     random:
@@ -340,41 +337,9 @@ requirements:
     grounding:
       remarks: Signal ground isolated from the case by more than 1 Mohm; shield on the connector shell.
     output_signals:
-      # Figure 2 wave shape of the 1000 Hz synchronisation pulse that frames each angle word on the
-      # RS-422 link (receiver side, single-ended).
-      wave_shape:
-        v1:
-          maximum: 0.5 V
-          minimum: -0.3 V
-        v2:
-          maximum: 5.5 V
-        v3:
-          minimum: -0.6 V
-        v4:
-          maximum: 5.2 V
-          minimum: 4.5 V
-        v5:
-          maximum: 1 V
-        tr:
-          maximum: 50e-9 s
-          minimum: 5e-9 s
-        tf:
-          maximum: 50e-9 s
-          minimum: 5e-9 s
-        t1:
-          maximum: 100e-9 s
-          minimum: 0 s
-        t2:
-          maximum: 11e-6 s
-          minimum: 9e-6 s
-        t1_t2:
-          maximum: 1 %
-        period:
-          maximum: 1.001e-3 s
-          minimum: 0.999e-3 s
-        t2_period:
-          maximum: 1.1 %
-          minimum: 0.9 %
+      remarks: >-
+        Angle words on an RS-422 link at 1000 Hz, framed by a synchronisation pulse. The angle output is
+        a digital word, not a pulse-type signal, so the Figure 2 wave shape has no value to state.
     temperature_sensors:
       # Platinum resistance thermometer on the resonator base, read through a 1 mA current source.
       output: 0.129 V ± 0.001 V
@@ -766,11 +731,6 @@ tests:
               - -10 degC ± 0.5 degC
               - 40 degC ± 0.5 degC
               - 71 degC ± 0.5 degC
-          ramp:
-            stabilization: 240 min
-            start: -40 degC ± 0.5 degC
-            end: 71 degC
-            rate: 0.5 degC/min
     measurement_noise:
       classes: [acceptance]
     random_drift:
@@ -943,12 +903,6 @@ tests:
   reliability:
     classes: [reliability]
 additional:
-  requirements:
-    - id: R-1
-      title: Vibration sensitivity with pickoff asymmetry (whole angle)
-      statement: >-
-        The angle white noise added by broadband random vibration from 20 Hz to 2000 Hz, applied along
-        any axis, shall not exceed 0.001 (deg/sqrt(Hz))/(g/sqrt(Hz)).
   tests:
     - id: T-1
       title: Angle white noise under broadband vibration
@@ -957,17 +911,14 @@ additional:
         2000 Hz, along each axis in turn for 30 min; record the angle output at 1000 Hz and compute the
         angle white noise from the Allan variance at short cluster times (12.11.4.1.2) with and without
         vibration. The increase divided by the vibration amplitude spectral density (0.1 g/sqrt(Hz))
-        shall meet R-1.
-      verifies: [R-1]
+        shall meet 5.3.3.1.2.l.
+      verifies: ["5.3.3.1.2.l"]
       classes: [qualification]
 project:
   quality_factor: 10000000
   bandwidth: 300 Hz
   bandwidth_definition: minus-3-db-gain
   word_length: 32
-  # The gyro has no analog rate output; X.5.5.6.output_swing cannot be left out of a release (see the
-  # branch report), so it states the RS-422 differential swing of the output link.
-  output_swing: -5 .. 5 V
   data_rate: 1000 Hz
   latitude: 45.2 deg
   table_rate_accuracy: 0.5 ppm

@@ -130,7 +130,6 @@ requirements:
     errors:
       linearity:
         of_full_scale: 300 ppm
-        of_output: 0.05 %
         statistic: maximum
       asymmetry:
         limit: 200 ppm
@@ -318,41 +317,9 @@ requirements:
     grounding:
       remarks: Package lid tied to signal ground; no separate chassis return.
     output_signals:
-      # Figure 2 wave shape of the data-ready (DRDY) pulse that marks each 2000 Hz output word;
-      # the SPI lines themselves are 3.3 V CMOS.
-      wave_shape:
-        v1:
-          maximum: 0.4 V
-          minimum: -0.3 V
-        v2:
-          maximum: 3.8 V
-        v3:
-          minimum: -0.5 V
-        v4:
-          maximum: 3.45 V
-          minimum: 2.9 V
-        v5:
-          maximum: 0.8 V
-        tr:
-          maximum: 20e-9 s
-          minimum: 1e-9 s
-        tf:
-          maximum: 20e-9 s
-          minimum: 1e-9 s
-        t1:
-          maximum: 50e-9 s
-          minimum: 0 s
-        t2:
-          maximum: 22e-6 s
-          minimum: 18e-6 s
-        t1_t2:
-          maximum: 0.3 %
-        period:
-          maximum: 505e-6 s
-          minimum: 495e-6 s
-        t2_period:
-          maximum: 4.5 %
-          minimum: 3.5 %
+      remarks: >-
+        Rate words on a 3.3 V CMOS SPI bus at 2000 Hz, with a data-ready (DRDY) line. The output is a
+        digital word, not a pulse-type signal, so the Figure 2 wave shape has no value to state.
     temperature_sensors:
       # Analog TEMP pin of the ASIC's band-gap sensor (also readable over SPI).
       output: 1.25 V ± 0.65 V
@@ -901,9 +868,6 @@ project:
   bandwidth: 200 Hz
   bandwidth_definition: minus-3-db-gain
   word_length: 24
-  # The gyro has no analog rate output; X.5.5.6.output_swing cannot be left out of a release (see the
-  # branch report), so it states the 3.3 V CMOS logic swing of the SPI and DRDY lines.
-  output_swing: 0 .. 3.3 V
   data_rate: 2000 Hz
   latitude: 51.5 deg
   table_rate_accuracy: 10 ppm

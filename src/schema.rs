@@ -220,6 +220,15 @@ fn node_schema(node: &LayoutNode, forms: &Forms, path: &str) -> Value {
     }
     if let Slot::Clause(c) = node.slot {
         reserved(&mut props, c);
+    } else if node.is_optional_group() {
+        props.insert(
+            "applicable".into(),
+            json!({"type": "boolean", "description": "false when the writer leaves this optional group out (it may also be absent)"}),
+        );
+        props.insert(
+            "reason".into(),
+            json!({"type": "string", "description": "why the group is left out"}),
+        );
     }
     let types = if path.is_empty() {
         json!("object")

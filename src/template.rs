@@ -2,7 +2,7 @@
 //! empty, each commented with its clause, its units and what to state there.
 
 use crate::spec::layout::{LayoutNode, Slot, layout};
-use crate::standard::{Blank, BlankKind, Clause, catalog};
+use crate::standard::{Blank, BlankKind, Clause, Required, catalog};
 
 /// Supplies a blank's value as YAML text; `None` leaves it empty.
 pub type Filler<'a> = dyn Fn(&Clause, &Blank) -> Option<String> + 'a;
@@ -31,7 +31,9 @@ pub fn render(choices: &Choices, fill: &Filler) -> String {
     ));
     out.push_str("# Every clause is present and every blank empty. Fill the blanks, delete the clauses that\n");
     out.push_str("# you do not specify, or keep them with `applicable: false` and a `reason`.\n");
-    out.push_str("# `cvgspec check FILE` checks a draft; `cvgspec check --release FILE` needs every blank filled.\n");
+    out.push_str("# `cvgspec check FILE` checks a draft; `cvgspec check --release FILE` needs every blank filled\n");
+    out.push_str("# that the standard asks for: a comment \"(release needs it: …)\" marks the others (one-of: at\n");
+    out.push_str("# least one of the group; if-stated: only with the rest of its group; when: only where it holds).\n");
     let w = Writer { choices, fill };
     for (key, child) in &layout().children {
         w.node(&mut out, key, child, 0, false);
@@ -93,6 +95,9 @@ fn blank_comment(c: &Clause, b: &Blank) -> String {
     }
     if !b.tolerance_units.is_empty() {
         s.push_str(&format!(" ± [{}]", b.tolerance_units.join(", ")));
+    }
+    if b.required != Required::Always && !crate::spec::is_computed(c, b) {
+        s.push_str(&format!(" (release needs it: {})", b.required));
     }
     if c.path.is_none() && !c.summary.is_empty() {
         s.push_str(&format!(" — {}", c.summary));

@@ -2,7 +2,8 @@
 //! are stable: tools and CI configurations match on them.
 
 use crate::diagnostic::{Diagnostic, Severity};
-use crate::spec::Spec;
+use crate::spec::{Need, Spec};
+use crate::standard::{Condition, Required};
 
 /// One rule.
 #[derive(Clone, Copy, Debug)]
@@ -119,7 +120,7 @@ pub const RULES: &[Rule] = &[
         "schema/empty-blank",
         Error,
         "",
-        "with --release: an empty blank of an included, applicable clause",
+        "with --release: an empty blank of an included, applicable clause that the catalog's `required` asks for",
     ),
     rule(
         "unit/unknown",
@@ -435,33 +436,91 @@ pub fn rule_of(code: &str) -> Option<&'static Rule> {
     RULES.iter().find(|r| r.code == code)
 }
 
-/// `--release`: every empty blank of an included, applicable clause is an error. The project
-/// parameters under `project` are the exception: the standard asks for none of them, and each only
-/// serves the checks that need it (a word length means nothing to an analog gyro).
+/// `--release`: an empty blank of an included, applicable clause is an error where the catalog's
+/// `required` says a release needs it (see [`crate::spec::Spec::release_needs`]): always, the first
+/// of an "and/or" group none of which is filled (one finding per group), a blank of a feature the
+/// writer states, or a blank whose condition on the mode, the output or the stated requirements
+/// holds. The project parameters under `project` are `if-stated`: the standard asks for none of them.
 pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
-    spec.empty
-        .iter()
-        .filter(|e| !e.is_optional())
-        .filter(|e| {
-            crate::spec::layout::clause_at(&e.path)
-                .and_then(|c| spec.clauses.get(&c.id))
-                .is_none_or(|n| n.applicable)
-        })
-        .map(|e| {
-            let units = if e.blank.units.is_empty() {
-                String::new()
-            } else {
-                format!(" [{}]", e.blank.units.join(", "))
-            };
-            Diagnostic::error(
-                "schema/empty-blank",
+    let mut groups_done: Vec<(String, String)> = Vec::new();
+    let mut out = Vec::new();
+    for e in &spec.empty {
+        let applicable = crate::spec::layout::clause_at(&e.path)
+            .and_then(|c| spec.clauses.get(&c.id))
+            .is_none_or(|n| n.applicable);
+        let Some(need) = applicable.then(|| spec.release_needs(e)).flatten() else {
+            continue;
+        };
+        let units = if e.blank.units.is_empty() {
+            String::new()
+        } else {
+            format!(" [{}]", e.blank.units.join(", "))
+        };
+        let what = format!("{} {}: {}{units} is empty", e.clause.id, e.clause.title, e.blank.name);
+        let message = match need {
+            Need::Always => format!(
+                "{what}; a release fills every blank the standard asks for in an included clause (or marks the clause `applicable: false` with a reason)"
+            ),
+            Need::OneOf(group) => {
+                let parent = e.path.rfind('.').map_or("", |i| &e.path[..i]).to_owned();
+                let key = (e.clause.id.clone(), parent);
+                if groups_done.contains(&key) {
+                    continue;
+                }
+                groups_done.push(key);
                 format!(
-                    "{} {}: {}{} is empty; a release fills every blank of an included clause (or marks the clause `applicable: false` with a reason)",
-                    e.clause.id, e.clause.title, e.blank.name, units
-                ),
-            )
-            .clauses([e.clause.id.clone()])
-            .at(e.path.clone(), e.location)
-        })
-        .collect()
+                    "{} {}: none of {} is stated; a release states at least one of them (the clause reads \"and/or\")",
+                    e.clause.id,
+                    e.clause.title,
+                    group.join(", ")
+                )
+            }
+            Need::Stated(stated) => format!(
+                "{what}; it belongs with {}, which the specification states, so a release fills it too (or leaves that group out)",
+                stated.join(", ")
+            ),
+            Need::When { decided } => {
+                format!("{what}; {}", condition_phrase(spec, &e.blank.required, decided))
+            }
+        };
+        out.push(
+            Diagnostic::error("schema/empty-blank", message)
+                .clauses([e.clause.id.clone()])
+                .at(e.path.clone(), e.location),
+        );
+    }
+    out
+}
+
+/// Why a `when:` blank is needed, in the finding's words.
+fn condition_phrase(spec: &Spec, required: &Required, decided: bool) -> String {
+    let choices = |c: &[String]| c.join(" or ");
+    match required {
+        Required::When(Condition::Is { path, choices: c }) if decided => format!(
+            "a release fills it where {path} is {}, as it is here",
+            choices(c)
+        ),
+        Required::When(Condition::Is { path, choices: c }) => format!(
+            "a release fills it where {path} is {}; {path} is not stated, so it is needed (state {path} to decide)",
+            choices(c)
+        ),
+        Required::When(Condition::IsNot { path, choices: c }) if decided => format!(
+            "a release fills it unless {path} is {}, and here it is {}",
+            choices(c),
+            spec.text_at(path).unwrap_or_default()
+        ),
+        Required::When(Condition::IsNot { path, choices: c }) => format!(
+            "a release fills it unless {path} is {}; {path} is not stated, so it is needed (state {path} to decide)",
+            choices(c)
+        ),
+        Required::When(Condition::Stated(ids)) => format!(
+            "the specification states {}, which this test judges, so a release fills it",
+            ids.iter()
+                .filter(|id| spec.includes(id))
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        _ => "a release fills it".to_owned(),
+    }
 }

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use crate::standard::{Blank, BlankKind, Catalog, Note, catalog};
+use crate::standard::{Blank, BlankKind, Catalog, Note, Required, catalog};
 
 /// Output format of `cvgspec catalog`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -99,6 +99,9 @@ fn blank_line(b: &Blank) -> String {
         let _ = write!(s, "; {{{}}}", alternatives(&b.choices, b.open_choice));
     }
     let _ = write!(s, ") {}", b.path);
+    if b.required != Required::Always {
+        let _ = write!(s, "  release: {}", b.required);
+    }
     s
 }
 

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use super::additions;
 use super::fill;
-use super::layout::{ADDITIONAL_KEY, LayoutNode, RESERVED_KEYS, Slot, layout};
+use super::layout::{ADDITIONAL_KEY, GROUP_KEYS, LayoutNode, RESERVED_KEYS, Slot, layout};
 use super::node::{Key, Node, Value};
 use super::{ClauseNode, EmptyBlank, Filled, Spec};
 use crate::diagnostic::{Diagnostic, Location};
@@ -86,6 +86,7 @@ impl Binder {
         top: bool,
     ) {
         let clause = layout.clause();
+        let group = layout.is_optional_group();
         let mut seen: Vec<&str> = Vec::new();
         for (key, node) in entries {
             let name = key.name.as_str();
@@ -93,7 +94,9 @@ impl Binder {
                 continue;
             }
             seen.push(name);
-            if clause.is_some() && RESERVED_KEYS.contains(&name) {
+            if (clause.is_some() && RESERVED_KEYS.contains(&name))
+                || (group && GROUP_KEYS.contains(&name))
+            {
                 continue;
             }
             match layout.child(name) {
@@ -125,6 +128,8 @@ impl Binder {
         let mut names: Vec<&str> = layout.children.iter().map(|(k, _)| k.as_str()).collect();
         if clause.is_some() {
             names.extend(RESERVED_KEYS);
+        } else if layout.is_optional_group() {
+            names.extend(GROUP_KEYS);
         }
         if top {
             names.push(ADDITIONAL_KEY);
@@ -207,8 +212,58 @@ impl Binder {
                 let scope = self.clause_node(clause, key, node, path, scope);
                 self.container(layout, node, path, scope);
             }
-            Slot::Structural => self.container(layout, node, path, scope),
+            Slot::Structural => {
+                let scope = self.optional_group(layout, node, path, scope);
+                self.container(layout, node, path, scope)
+            }
         }
+    }
+
+    /// Reads `applicable` and `reason` on a node of optional blanks (the trend of 5.3.3.1.1 a)):
+    /// `applicable: false` says the writer leaves the whole group out, which needs no reason since
+    /// the standard makes the group optional.
+    fn optional_group(
+        &mut self,
+        layout: &LayoutNode,
+        node: &Node,
+        path: &str,
+        mut scope: Scope,
+    ) -> Scope {
+        if !layout.is_optional_group() {
+            return scope;
+        }
+        for (k, v) in map_entries(node) {
+            let ok = match (k.name.as_str(), &v.value) {
+                ("applicable", Value::Bool(b)) => {
+                    scope.not_applicable |= !b;
+                    true
+                }
+                ("reason", Value::String(_)) => true,
+                ("applicable" | "reason", _) => false,
+                _ => true,
+            };
+            if !ok {
+                let expected = if k.name == "applicable" {
+                    "true or false"
+                } else {
+                    "text"
+                };
+                let mut d = Diagnostic::error(
+                    "schema/wrong-type",
+                    format!(
+                        "`{}` of `{path}` must be {expected}, found {}",
+                        k.name,
+                        v.value.kind_name()
+                    ),
+                )
+                .at(join(path, &k.name), v.location);
+                if let Some(c) = super::layout::clause_at(path) {
+                    d = d.clauses([c.id.clone()]);
+                }
+                self.diagnostics.push(d);
+            }
+        }
+        scope
     }
 
     /// A mapping or list below a clause or structural node.

@@ -6,10 +6,13 @@
 
 use std::sync::OnceLock;
 
-use crate::standard::{Blank, Clause, catalog};
+use crate::standard::{Blank, Clause, Required, catalog};
 
 /// Keys every clause node may carry besides its blanks.
 pub const RESERVED_KEYS: [&str; 5] = ["applicable", "reason", "classes", "verifies", "remarks"];
+
+/// Keys a node of optional blanks (see [`LayoutNode::is_optional_group`]) may carry besides them.
+pub const GROUP_KEYS: [&str; 2] = ["applicable", "reason"];
 
 /// The top-level key of the writer-added requirements and tests.
 pub const ADDITIONAL_KEY: &str = "additional";
@@ -79,6 +82,25 @@ impl LayoutNode {
             Slot::Clause(c) => Some(c),
             _ => None,
         }
+    }
+
+    /// Whether this structural node groups blanks the writer may leave out as a whole: every blank
+    /// below it is `if-stated` and belongs to a clause with a node of its own (the trend of 5.3.3.1.1
+    /// a)). Such a node may be absent, or carry `applicable: false` (and a `reason`) like a clause.
+    pub fn is_optional_group(&self) -> bool {
+        fn blanks_if_stated(n: &LayoutNode, found: &mut bool) -> bool {
+            let own = match n.slot {
+                Slot::Clause(_) => false,
+                Slot::Blank(c, b) => {
+                    *found = true;
+                    b.required == Required::IfStated && c.path.is_some()
+                }
+                Slot::Structural => true,
+            };
+            own && n.item.is_none() && n.children.iter().all(|(_, c)| blanks_if_stated(c, found))
+        }
+        let mut found = false;
+        matches!(self.slot, Slot::Structural) && blanks_if_stated(self, &mut found) && found
     }
 
     /// Whether a clause node lies at or below this node.

@@ -10,6 +10,7 @@ mod fill;
 pub mod layout;
 mod load;
 pub mod node;
+mod required;
 
 use std::collections::BTreeMap;
 
@@ -17,6 +18,7 @@ pub use additions::{AddedRequirement, AddedTest, Additions, AdditionsSchema, Lin
 pub use bind::is_test as is_test_clause;
 pub use fill::{BlankValue, is_computed};
 pub use load::Limits;
+pub use required::{Need, holds};
 
 use crate::diagnostic::{Diagnostic, Location};
 use crate::quantity::Quantity;

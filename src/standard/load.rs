@@ -10,8 +10,8 @@ use serde::Deserialize;
 use crate::quantity::{Dimension, Unit, UnitError};
 
 use super::{
-    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, ModelForm, Note, Part, Sentence,
-    SentencePart, TestClass, TraceLink, parent_id,
+    Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, Condition, ModelForm, Note, Part,
+    Required, Sentence, SentencePart, TestClass, TraceLink, parent_id,
 };
 
 /// Keys the specification loader handles on every clause node; no blank may use them.
@@ -61,6 +61,12 @@ pub enum DataError {
     },
     /// A Part II clause has blanks but serves no test method and gives no absolute paths.
     NoTestNode { id: String },
+    /// A blank's `required:` does not parse or names what the catalog does not hold.
+    Required {
+        id: String,
+        blank: String,
+        reason: String,
+    },
     /// A unit of a blank does not parse, or is not of the blank's dimension.
     Unit {
         id: String,
@@ -114,6 +120,9 @@ impl fmt::Display for DataError {
             ),
             DataError::Unit { id, blank, error } => {
                 write!(f, "clause {id}, blank \"{blank}\": {error}")
+            }
+            DataError::Required { id, blank, reason } => {
+                write!(f, "clause {id}, blank \"{blank}\": {reason}")
             }
         }
     }
@@ -182,6 +191,10 @@ struct RawBlank {
     choices: Vec<String>,
     #[serde(default)]
     open_choice: bool,
+    /// When a release needs the blank (see [`Required`]); default `always`, and `if-stated` for a
+    /// project parameter under `project`.
+    #[serde(default)]
+    required: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -492,6 +505,12 @@ fn build(
         let mut blanks = Vec::new();
         for b in &c.blanks {
             let dimensions = blank_dimensions(&c.id, b)?;
+            let stated = b.required.as_deref().map(str::parse::<Required>).transpose();
+            let stated = stated.map_err(|reason| DataError::Required {
+                id: c.id.clone(),
+                blank: b.name.clone(),
+                reason,
+            })?;
             let paths: Vec<String> = match (&b.key, &b.path) {
                 (Some(k), None) if !holders.is_empty() => {
                     holders.iter().map(|h| format!("{h}.{k}")).collect()
@@ -541,6 +560,13 @@ fn build(
                     open_tolerance_unit: b.open_tolerance_unit,
                     choices: b.choices.clone(),
                     open_choice: b.open_choice,
+                    required: stated.clone().unwrap_or_else(|| {
+                        if part == Part::Project && path.starts_with("project.") {
+                            Required::IfStated
+                        } else {
+                            Required::Always
+                        }
+                    }),
                     path,
                     dimensions: dimensions.clone(),
                 });
@@ -665,6 +691,8 @@ fn build(
         }
     }
 
+    check_required(&clauses)?;
+
     let index = clauses
         .iter()
         .enumerate()
@@ -681,6 +709,71 @@ fn build(
         notes,
         trace_links,
     })
+}
+
+/// The parent node of a blank's path ("requirements.drift_rate.bias.trend" for its `trend.limit`).
+pub(super) fn parent_path(path: &str) -> &str {
+    path.rfind('.').map_or("", |i| &path[..i])
+}
+
+/// Checks what the `required:` of every blank names: a condition's path is a choice blank and its
+/// choices are that blank's; a stated clause is a clause-5 requirement; a one-of group has at least
+/// two blanks of one clause below one node.
+fn check_required(clauses: &[Clause]) -> Result<(), DataError> {
+    let err = |c: &Clause, b: &Blank, reason: String| DataError::Required {
+        id: c.id.clone(),
+        blank: b.name.clone(),
+        reason,
+    };
+    for c in clauses {
+        for b in &c.blanks {
+            match &b.required {
+                Required::Always | Required::IfStated => {}
+                Required::OneOf(group) => {
+                    let members: Vec<&Blank> = c
+                        .blanks
+                        .iter()
+                        .filter(|o| o.required == b.required)
+                        .collect();
+                    if members.len() < 2
+                        || members
+                            .iter()
+                            .any(|o| parent_path(&o.path) != parent_path(&b.path))
+                    {
+                        return Err(err(
+                            c,
+                            b,
+                            format!("one-of:{group} needs two or more blanks of the clause below one node"),
+                        ));
+                    }
+                }
+                Required::When(Condition::Is { path, choices })
+                | Required::When(Condition::IsNot { path, choices }) => {
+                    let target = clauses
+                        .iter()
+                        .flat_map(|o| o.blanks.iter())
+                        .find(|o| &o.path == path && o.kind == BlankKind::Choice);
+                    let Some(target) = target else {
+                        return Err(err(c, b, format!("the condition names {path}, which is no choice blank")));
+                    };
+                    if let Some(bad) = choices.iter().find(|ch| !target.choices.contains(ch)) {
+                        return Err(err(c, b, format!("\"{bad}\" is not a choice of {path}")));
+                    }
+                }
+                Required::When(Condition::Stated(ids)) => {
+                    let requirement = |id: &String| {
+                        clauses
+                            .iter()
+                            .any(|o| &o.id == id && o.role == ClauseRole::Requirement)
+                    };
+                    if let Some(bad) = ids.iter().find(|id| !requirement(id)) {
+                        return Err(err(c, b, format!("stated:{bad} names no clause-5 requirement")));
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The dimensions of a blank's nominal: those of the `dimension_of` units if given, else of its unit
@@ -906,6 +999,45 @@ mod tests {
         for (clauses, annex, expected) in cases {
             let err = load(&clauses, annex).expect_err(&clauses);
             assert!(expected(&err), "{err} for\n{clauses}");
+        }
+    }
+
+    #[test]
+    fn required_is_parsed_and_what_it_names_is_checked() {
+        let blank = |required: &str| {
+            with(&format!(
+                "  - {{id: \"5.2\", title: B, role: requirement, key: b, summary: s, blanks: [{{key: x, name: x, kind: value, units: [deg/s], required: \"{required}\"}}]}}\n"
+            ))
+        };
+        let cat = load(&blank("when:stated:5.1"), "rows: []").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            cat.clause("5.2").unwrap().blanks[0].required,
+            Required::When(Condition::Stated(vec!["5.1".into()]))
+        );
+        for bad in [
+            "sometimes",
+            "when:raining",
+            "when:stated:6.6.1",
+            "when:gyro.mode=open-loop",
+            "one-of:alone",
+        ] {
+            let err = load(&blank(bad), "rows: []").expect_err(bad);
+            assert!(matches!(err, DataError::Required { .. }), "{bad}: {err}");
+        }
+    }
+
+    #[test]
+    fn required_prints_as_the_data_writes_it() {
+        for text in [
+            "always",
+            "if-stated",
+            "one-of:linearity",
+            "when:gyro.output=incremental-angle|frequency",
+            "when:gyro.output!=analog|ratiometric",
+            "when:stated:5.3.3.1.2.b|5.3.3.1.2.d",
+        ] {
+            let r: Required = text.parse().unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(r.to_string(), text);
         }
     }
 

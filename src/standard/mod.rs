@@ -146,6 +146,109 @@ pub struct Blank {
     /// Serialized as their names ("angular rate").
     #[serde(serialize_with = "dimension_names", skip_deserializing)]
     pub dimensions: Vec<Dimension>,
+    /// When a release needs the blank filled (the data's `required:`, default `always`).
+    #[serde(skip_deserializing)]
+    pub required: Required,
+}
+
+/// When a release needs a blank filled: the standard's own conditions on its blanks, as data.
+/// Serialized as the data writes it: `always`, `one-of:<group>`, `if-stated`, `when:<condition>`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum Required {
+    /// Every release fills it (the clause is included and applicable).
+    #[default]
+    Always,
+    /// At least one blank of the clause's group of this name ("and/or" in the standard, as the
+    /// "of full scale and/or of output" of 5.3.2.1.1).
+    OneOf(String),
+    /// Only where the writer states the feature: once another `if-stated` blank of the clause under
+    /// the same node is filled (the trend of 5.3.3.1.1 a), which the standard lets the writer leave
+    /// out), and never for a project parameter, which only serves the checks that read it.
+    IfStated,
+    /// Only where the condition holds.
+    When(Condition),
+}
+
+/// The condition of a [`Required::When`] blank.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Condition {
+    /// A choice blank of the document (`gyro.mode`, `gyro.output`) is one of these choices
+    /// (`when:gyro.output=incremental-angle|frequency`).
+    Is { path: String, choices: Vec<String> },
+    /// A choice blank of the document is none of these choices (`when:gyro.output!=analog|ratiometric`).
+    IsNot { path: String, choices: Vec<String> },
+    /// One of these requirements is included and applicable (`when:stated:5.3.3.1.2.d`): a test's
+    /// setup blank that serves only the requirements it judges.
+    Stated(Vec<String>),
+}
+
+impl std::fmt::Display for Required {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Required::Always => f.write_str("always"),
+            Required::OneOf(group) => write!(f, "one-of:{group}"),
+            Required::IfStated => f.write_str("if-stated"),
+            Required::When(c) => write!(f, "when:{c}"),
+        }
+    }
+}
+
+impl std::fmt::Display for Condition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Condition::Is { path, choices } => write!(f, "{path}={}", choices.join("|")),
+            Condition::IsNot { path, choices } => write!(f, "{path}!={}", choices.join("|")),
+            Condition::Stated(ids) => write!(f, "stated:{}", ids.join("|")),
+        }
+    }
+}
+
+impl std::str::FromStr for Required {
+    type Err = String;
+
+    /// Parses the data's `required:` text.
+    fn from_str(text: &str) -> Result<Required, String> {
+        let list = |s: &str| -> Vec<String> { s.split('|').map(str::to_owned).collect() };
+        match text {
+            "always" => return Ok(Required::Always),
+            "if-stated" => return Ok(Required::IfStated),
+            _ => {}
+        }
+        if let Some(group) = text.strip_prefix("one-of:")
+            && !group.is_empty()
+        {
+            return Ok(Required::OneOf(group.to_owned()));
+        }
+        let Some(condition) = text.strip_prefix("when:") else {
+            return Err(format!(
+                "`required: {text}` is not always, one-of:<group>, if-stated or when:<condition>"
+            ));
+        };
+        let condition = if let Some(ids) = condition.strip_prefix("stated:") {
+            Condition::Stated(list(ids))
+        } else if let Some((path, choices)) = condition.split_once("!=") {
+            Condition::IsNot {
+                path: path.to_owned(),
+                choices: list(choices),
+            }
+        } else if let Some((path, choices)) = condition.split_once('=') {
+            Condition::Is {
+                path: path.to_owned(),
+                choices: list(choices),
+            }
+        } else {
+            return Err(format!(
+                "`when:{condition}` is not <path>=<choices>, <path>!=<choices> or stated:<clauses>"
+            ));
+        };
+        Ok(Required::When(condition))
+    }
+}
+
+impl Serialize for Required {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
 }
 
 fn dimension_names<S: Serializer>(d: &[Dimension], s: S) -> Result<S::Ok, S::Error> {

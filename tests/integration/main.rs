@@ -17,6 +17,7 @@ mod model_text;
 mod new_template;
 mod quantity;
 mod readme;
+mod release;
 mod render;
 mod resonator_cli;
 mod resonator_envelope;

@@ -2,7 +2,9 @@
 # Each clause: id, title, role; `key` (node key below the nearest enclosing clause that has a node) or
 # `path` (absolute node path); `summary` (this project's words); `blanks`, each with a `key` relative
 # to the clause node (or an absolute `path`), kind, units (canonical ASCII), tolerance_units, open_unit,
-# open_tolerance_unit, choices, open_choice. 6.6 test methods name their clause-12 `procedure`.
+# open_tolerance_unit, choices, open_choice, required (when a release needs the blank: always, the
+# default; one-of:<group>; if-stated; when:<path>=<choices>, when:<path>!=<choices> or
+# when:stated:<clauses>). 6.6 test methods name their clause-12 `procedure`.
 # See src/standard/mod.rs for the meaning of each field.
 clauses:
   - id: "3"
@@ -89,8 +91,8 @@ clauses:
     summary: Largest residual from a straight-line fit, relative to full scale and/or to output.
     sentence: "The linearity error shall not exceed[ {of_full_scale} of full scale][ and {of_output} of output] ({statistic})."
     blanks:
-      - {key: of_full_scale, name: "linearity error of full scale", kind: value, units: [ppm, "%"]}
-      - {key: of_output, name: "linearity error of output", kind: value, units: [ppm, "%"]}
+      - {key: of_full_scale, name: "linearity error of full scale", kind: value, units: [ppm, "%"], required: "one-of:linearity"}
+      - {key: of_output, name: "linearity error of output", kind: value, units: [ppm, "%"], required: "one-of:linearity"}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum, 1-sigma], open_choice: true}
   - id: "5.3.2.1.2"
     title: Asymmetry error
@@ -167,12 +169,12 @@ clauses:
     role: requirement
     path: requirements.drift_rate.bias
     summary: Bias limit, with its long-term trend and its run-to-run repeatability.
-    sentence: "The bias shall stay within {sign} {limit}; its trend shall not exceed {trend.limit} over {trend.period}, and from run to run it shall repeat within {repeatability.limit} ({repeatability.statistic})."
+    sentence: "The bias shall stay within {sign} {limit}[; its trend shall not exceed {trend.limit} over {trend.period}], and from run to run it shall repeat within {repeatability.limit} ({repeatability.statistic})."
     blanks:
       - {key: limit, name: "bias", kind: value, units: [deg/h, deg/s, rad/s]}
       - {key: sign, name: "sign of the bias limit", kind: choice, choices: [plus-minus], open_choice: true}
-      - {key: trend.limit, name: "trend", kind: value, units: ["(deg/h)/h"], open_unit: true}
-      - {key: trend.period, name: "trend period", kind: value, units: [h], open_unit: true}
+      - {key: trend.limit, name: "trend", kind: value, units: ["(deg/h)/h"], open_unit: true, required: if-stated}
+      - {key: trend.period, name: "trend period", kind: value, units: [h], open_unit: true, required: if-stated}
       - {key: repeatability.limit, name: "bias repeatability", kind: value, units: [deg/h], open_unit: true}
       - {key: repeatability.statistic, name: "repeatability statistic", kind: statistic, choices: [peak-to-peak, 1-sigma], open_choice: true}
   - {id: "5.3.3.1.2", title: "Environmentally sensitive drift rate, E", role: requirement, path: requirements.drift_rate.environmental, summary: "Limits on drift rate changes caused by the environment."}
@@ -226,9 +228,9 @@ clauses:
     sentence: "The drift rate sensitivity to random vibration near any eigenfrequency (coning) shall not exceed {limit}."
     blanks: &vibration_sensitivity
       - {key: limit, name: "vibration sensitivity", kind: value, units: ["(deg/h)/((m/s^2)^2/Hz)", "(deg/h)/(g^2/Hz)"], open_unit: true}
-  - {id: "5.3.3.1.2.g", title: "Vibration induced electronics saturation (open loop mode)", role: requirement, key: difference_frequency, summary: "Drift rate sensitivity to random vibration near the difference between the eigenfrequencies (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the difference of the eigenfrequencies shall not exceed {limit}.", blanks: *vibration_sensitivity}
-  - {id: "5.3.3.1.2.h", title: "Vibration sensitivity at drive frequency (open loop mode)", role: requirement, key: drive_frequency, summary: "Drift rate sensitivity to random vibration near the drive frequency (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the drive frequency shall not exceed {limit}.", blanks: *vibration_sensitivity}
-  - {id: "5.3.3.1.2.i", title: "Vibration sensitivity at pickoff frequency (open loop mode)", role: requirement, key: pickoff_frequency, summary: "Drift rate sensitivity to random vibration near the pickoff frequency (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the pickoff frequency shall not exceed {limit}.", blanks: *vibration_sensitivity}
+  - {id: "5.3.3.1.2.g", title: "Vibration induced electronics saturation (open loop mode)", role: requirement, key: difference_frequency, summary: "Drift rate sensitivity to random vibration near the difference between the eigenfrequencies (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the difference of the eigenfrequencies shall not exceed {limit}.", blanks: [{key: limit, name: "vibration sensitivity", kind: value, units: ["(deg/h)/((m/s^2)^2/Hz)", "(deg/h)/(g^2/Hz)"], open_unit: true, required: "when:gyro.mode=open-loop"}]}
+  - {id: "5.3.3.1.2.h", title: "Vibration sensitivity at drive frequency (open loop mode)", role: requirement, key: drive_frequency, summary: "Drift rate sensitivity to random vibration near the drive frequency (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the drive frequency shall not exceed {limit}.", blanks: [{key: limit, name: "vibration sensitivity", kind: value, units: ["(deg/h)/((m/s^2)^2/Hz)", "(deg/h)/(g^2/Hz)"], open_unit: true, required: "when:gyro.mode=open-loop"}]}
+  - {id: "5.3.3.1.2.i", title: "Vibration sensitivity at pickoff frequency (open loop mode)", role: requirement, key: pickoff_frequency, summary: "Drift rate sensitivity to random vibration near the pickoff frequency (open loop).", sentence: "In open loop mode, the drift rate sensitivity to random vibration near the pickoff frequency shall not exceed {limit}.", blanks: [{key: limit, name: "vibration sensitivity", kind: value, units: ["(deg/h)/((m/s^2)^2/Hz)", "(deg/h)/(g^2/Hz)"], open_unit: true, required: "when:gyro.mode=open-loop"}]}
   - {id: "5.3.3.1.2.j", title: "Vibration sensitivity at eigenfrequencies", role: requirement, key: eigenfrequencies, summary: "Drift rate sensitivity to random vibration near a structural resonance.", sentence: "The drift rate sensitivity to random vibration near a structural resonance shall not exceed {limit}.", blanks: *vibration_sensitivity}
   - {id: "5.3.3.1.2.k", title: "Vibration sensitivity at operating frequency with cross axis input", role: requirement, key: cross_axis, summary: "Drift rate sensitivity to vibration near the pickoff frequency combined with a cross-axis rate.", sentence: "The drift rate sensitivity to vibration near the pickoff frequency combined with a cross-axis rate shall not exceed {limit}.", blanks: *vibration_sensitivity}
   - id: "5.3.3.1.2.l"
@@ -238,17 +240,17 @@ clauses:
     summary: Noise added by broadband vibration through pickoff asymmetry (angle random walk open loop, angle white noise whole angle).
     sentence: "Broadband vibration acting through pickoff asymmetry shall add[ no more than {open_loop.limit} of angle random walk over {open_loop.frequency_range} in open loop][, and no more than {whole_angle.limit} of angle white noise over {whole_angle.frequency_range} in whole-angle mode]."
     blanks:
-      - {key: open_loop.limit, name: "angle random walk sensitivity (open loop)", kind: value, units: ["(deg/sqrt(h))/((m/s^2)/sqrt(Hz))", "(deg/sqrt(h))/(g/sqrt(Hz))"], open_unit: true}
-      - {key: open_loop.frequency_range, name: "vibration frequency range (open loop)", kind: range, units: [Hz]}
-      - {key: whole_angle.limit, name: "angle white noise sensitivity (whole angle)", kind: value, units: ["(deg/sqrt(Hz))/((m/s^2)/sqrt(Hz))", "(deg/sqrt(Hz))/(g/sqrt(Hz))"], open_unit: true}
-      - {key: whole_angle.frequency_range, name: "vibration frequency range (whole angle)", kind: range, units: [Hz]}
+      - {key: open_loop.limit, name: "angle random walk sensitivity (open loop)", kind: value, units: ["(deg/sqrt(h))/((m/s^2)/sqrt(Hz))", "(deg/sqrt(h))/(g/sqrt(Hz))"], open_unit: true, required: "when:gyro.mode=open-loop"}
+      - {key: open_loop.frequency_range, name: "vibration frequency range (open loop)", kind: range, units: [Hz], required: "when:gyro.mode=open-loop"}
+      - {key: whole_angle.limit, name: "angle white noise sensitivity (whole angle)", kind: value, units: ["(deg/sqrt(Hz))/((m/s^2)/sqrt(Hz))", "(deg/sqrt(Hz))/(g/sqrt(Hz))"], open_unit: true, required: "when:gyro.mode=whole-angle"}
+      - {key: whole_angle.frequency_range, name: "vibration frequency range (whole angle)", kind: range, units: [Hz], required: "when:gyro.mode=whole-angle"}
   - {id: "5.3.3.1.2.m", title: "Other sensitivities", role: requirement, key: other, summary: "Further drift rate sensitivities (input power frequency, voltage, ripple, current)."}
   - {id: "5.3.3.2", title: "Random drift rate, DR", role: requirement, path: requirements.drift_rate.random, summary: "Limits on the Allan-variance noise coefficients of the drift rate."}
   - {id: "5.3.3.2.a", title: "Angle random walk coefficient, N", role: requirement, key: angle_random_walk, summary: "Largest angle random walk (rate white noise) coefficient.", sentence: "The angle random walk coefficient N shall not exceed {limit}.", blanks: [{key: limit, name: "N", kind: value, units: [deg/sqrt(h)]}]}
   - {id: "5.3.3.2.b", title: "Bias instability coefficient, B", role: requirement, key: bias_instability, summary: "Largest bias instability coefficient.", sentence: "The bias instability coefficient B shall not exceed {limit}.", blanks: [{key: limit, name: "B", kind: value, units: [deg/h]}]}
   - {id: "5.3.3.2.c", title: "Rate random walk coefficient, K", role: requirement, key: rate_random_walk, summary: "Largest rate random walk coefficient.", sentence: "The rate random walk coefficient K shall not exceed {limit}.", blanks: [{key: limit, name: "K", kind: value, units: ["(deg/h)/sqrt(h)"]}]}
   - {id: "5.3.3.2.d", title: "Ramp coefficient, R", role: requirement, key: ramp, summary: "Largest rate ramp coefficient.", sentence: "The rate ramp coefficient R shall not exceed {limit}.", blanks: [{key: limit, name: "R", kind: value, units: ["(deg/h)/h"]}]}
-  - {id: "5.3.3.2.e", title: "Quantization noise coefficient, Q", role: requirement, key: quantization, summary: "Largest quantization noise coefficient (digital outputs only).", sentence: "The quantization noise coefficient Q shall not exceed {limit}.", blanks: [{key: limit, name: "Q", kind: value, units: [arcsec, urad]}]}
+  - {id: "5.3.3.2.e", title: "Quantization noise coefficient, Q", role: requirement, key: quantization, summary: "Largest quantization noise coefficient (digital outputs only).", sentence: "The quantization noise coefficient Q shall not exceed {limit}.", blanks: [{key: limit, name: "Q", kind: value, units: [arcsec, urad], required: "when:gyro.output!=analog|ratiometric"}]}
   - id: "5.3.3.2.f"
     title: Markov noise
     role: requirement
@@ -377,26 +379,26 @@ clauses:
     summary: Type and characteristics of the output signals, with the Figure 2 wave shape of pulse outputs.
     sentence: "The pulse output shall have the Figure 2 wave shape within these limits: steady low voltage V1 between {wave_shape.v1.minimum} and {wave_shape.v1.maximum}, overshoot V2 at most {wave_shape.v2.maximum}, undershoot V3 at least {wave_shape.v3.minimum}, steady high voltage V4 between {wave_shape.v4.minimum} and {wave_shape.v4.maximum}, low-voltage transient V5 at most {wave_shape.v5.maximum}; rise time tr between {wave_shape.tr.minimum} and {wave_shape.tr.maximum}, fall time tf between {wave_shape.tf.minimum} and {wave_shape.tf.maximum}, turn-on transient t1 between {wave_shape.t1.minimum} and {wave_shape.t1.maximum}, high-voltage time t2 between {wave_shape.t2.minimum} and {wave_shape.t2.maximum}, ratio t1/t2 at most {wave_shape.t1_t2.maximum}, period T between {wave_shape.period.minimum} and {wave_shape.period.maximum}, and duty cycle t2/T between {wave_shape.t2_period.minimum} and {wave_shape.t2_period.maximum}."
     blanks:
-      - {key: wave_shape.v1.maximum, name: "V1 steady state low voltage maximum", kind: value, units: [V]}
-      - {key: wave_shape.v1.minimum, name: "V1 steady state low voltage minimum", kind: value, units: [V]}
-      - {key: wave_shape.v2.maximum, name: "V2 overshoot voltage maximum", kind: value, units: [V]}
-      - {key: wave_shape.v3.minimum, name: "V3 undershoot voltage minimum", kind: value, units: [V]}
-      - {key: wave_shape.v4.maximum, name: "V4 steady state high voltage maximum", kind: value, units: [V]}
-      - {key: wave_shape.v4.minimum, name: "V4 steady state high voltage minimum", kind: value, units: [V]}
-      - {key: wave_shape.v5.maximum, name: "V5 maximum low voltage transient maximum", kind: value, units: [V]}
-      - {key: wave_shape.tr.maximum, name: "tr rise time maximum", kind: value, units: [s]}
-      - {key: wave_shape.tr.minimum, name: "tr rise time minimum", kind: value, units: [s]}
-      - {key: wave_shape.tf.maximum, name: "tf fall time maximum", kind: value, units: [s]}
-      - {key: wave_shape.tf.minimum, name: "tf fall time minimum", kind: value, units: [s]}
-      - {key: wave_shape.t1.maximum, name: "t1 turn-on transient time maximum", kind: value, units: [s]}
-      - {key: wave_shape.t1.minimum, name: "t1 turn-on transient time minimum", kind: value, units: [s]}
-      - {key: wave_shape.t2.maximum, name: "t2 high voltage on time maximum", kind: value, units: [s]}
-      - {key: wave_shape.t2.minimum, name: "t2 high voltage on time minimum", kind: value, units: [s]}
-      - {key: wave_shape.t1_t2.maximum, name: "t1/t2 ratio of turn-on transient to high voltage on time maximum", kind: value, units: ["1", "%"], open_unit: true}
-      - {key: wave_shape.period.maximum, name: "T waveform period maximum", kind: value, units: [s]}
-      - {key: wave_shape.period.minimum, name: "T waveform period minimum", kind: value, units: [s]}
-      - {key: wave_shape.t2_period.maximum, name: "t2/T duty cycle maximum", kind: value, units: ["1", "%"], open_unit: true}
-      - {key: wave_shape.t2_period.minimum, name: "t2/T duty cycle minimum", kind: value, units: ["1", "%"], open_unit: true}
+      - {key: wave_shape.v1.maximum, name: "V1 steady state low voltage maximum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.v1.minimum, name: "V1 steady state low voltage minimum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.v2.maximum, name: "V2 overshoot voltage maximum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.v3.minimum, name: "V3 undershoot voltage minimum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.v4.maximum, name: "V4 steady state high voltage maximum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.v4.minimum, name: "V4 steady state high voltage minimum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.v5.maximum, name: "V5 maximum low voltage transient maximum", kind: value, units: [V], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.tr.maximum, name: "tr rise time maximum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.tr.minimum, name: "tr rise time minimum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.tf.maximum, name: "tf fall time maximum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.tf.minimum, name: "tf fall time minimum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t1.maximum, name: "t1 turn-on transient time maximum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t1.minimum, name: "t1 turn-on transient time minimum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t2.maximum, name: "t2 high voltage on time maximum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t2.minimum, name: "t2 high voltage on time minimum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t1_t2.maximum, name: "t1/t2 ratio of turn-on transient to high voltage on time maximum", kind: value, units: ["1", "%"], open_unit: true, required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.period.maximum, name: "T waveform period maximum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.period.minimum, name: "T waveform period minimum", kind: value, units: [s], required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t2_period.maximum, name: "t2/T duty cycle maximum", kind: value, units: ["1", "%"], open_unit: true, required: "when:gyro.output=incremental-angle|frequency"}
+      - {key: wave_shape.t2_period.minimum, name: "t2/T duty cycle minimum", kind: value, units: ["1", "%"], open_unit: true, required: "when:gyro.output=incremental-angle|frequency"}
   - id: "5.5.7"
     title: Temperature sensors
     role: requirement

@@ -256,18 +256,18 @@ clauses:
     under: ["6.6.11.1.2"]
     summary: Temperatures at which the static drift run is performed.
     blanks:
-      - {key: setup.temperature.first, name: "first stabilization temperature", kind: tolerance, units: [degC], tolerance_units: [degC]}
-      - {key: setup.temperature.additional.0, name: "additional temperature", kind: tolerance, units: [degC], tolerance_units: [degC]}
+      - {key: setup.temperature.first, name: "first stabilization temperature", kind: tolerance, units: [degC], tolerance_units: [degC], required: "when:stated:5.3.3.1.2.b"}
+      - {key: setup.temperature.additional.0, name: "additional temperature", kind: tolerance, units: [degC], tolerance_units: [degC], required: "when:stated:5.3.3.1.2.b"}
   - id: "12.11.3.3.2"
     title: Temperature ramp
     role: setup
     under: ["6.6.11.1.2"]
     summary: Stabilization, ramp end temperature and ramp rate of the temperature-ramp drift run.
     blanks:
-      - {key: setup.ramp.stabilization, name: "stabilization time", kind: value, units: [min]}
-      - {key: setup.ramp.start, name: "start temperature", kind: tolerance, units: [degC], tolerance_units: [degC]}
-      - {key: setup.ramp.end, name: "ramp end temperature", kind: value, units: [degC]}
-      - {key: setup.ramp.rate, name: "ramp rate", kind: value, units: [degC/min]}
+      - {key: setup.ramp.stabilization, name: "stabilization time", kind: value, units: [min], required: "when:stated:5.3.3.1.2.d"}
+      - {key: setup.ramp.start, name: "start temperature", kind: tolerance, units: [degC], tolerance_units: [degC], required: "when:stated:5.3.3.1.2.d"}
+      - {key: setup.ramp.end, name: "ramp end temperature", kind: value, units: [degC], required: "when:stated:5.3.3.1.2.d"}
+      - {key: setup.ramp.rate, name: "ramp rate", kind: value, units: [degC/min], required: "when:stated:5.3.3.1.2.d"}
   - {id: "12.11.3.3.3", title: "Other sensitivities", role: setup, summary: "Drift runs under further conditions (supply variations)."}
   - {id: "12.11.4", title: "Drift rate test series—results", role: results, summary: "Least squares and Allan variance (or PSD) reduction of the drift data."}
   - {id: "12.11.4.1", title: "Bias and random", role: results, summary: "Reduction of the static drift run into bias, noise and random drift coefficients."}
