@@ -125,16 +125,20 @@ struct Stated {
 
 /// The value of a blank in SI (difference form, so a temperature sensitivity's per-degC is per K).
 fn stated(spec: &Spec, clause: &str, blank: &str) -> Option<Stated> {
-    if !spec.includes(clause) {
-        return None;
-    }
-    stated_anyway(spec, clause, blank)
+    spec.values_of(clause, blank)
+        .filter(|f| node_included(spec, f))
+        .find_map(as_stated)
 }
 
-/// A blank's stated value whether or not its clause is selected for a test class: a scene asked for
-/// by name takes its procedure's stated parameters.
-fn stated_anyway(spec: &Spec, clause: &str, blank: &str) -> Option<Stated> {
-    spec.values_of(clause, blank).find_map(|f| match &f.value {
+/// Whether the node that holds a filled blank is included and applicable: the clause's own node,
+/// or for a clause-12 clause, which has none, the 6.6 test node its blanks sit under (the
+/// 12.11.3.1 record length under `tests.drift_rate_series`).
+fn node_included(spec: &Spec, f: &crate::spec::Filled) -> bool {
+    crate::spec::layout::clause_at(&f.path).is_some_and(|c| spec.includes(&c.id))
+}
+
+fn as_stated(f: &crate::spec::Filled) -> Option<Stated> {
+    match &f.value {
         BlankValue::Quantity(q) => Some(Stated {
             si: q.si_difference(),
             path: f.path.clone(),
@@ -144,7 +148,13 @@ fn stated_anyway(spec: &Spec, clause: &str, blank: &str) -> Option<Stated> {
             path: f.path.clone(),
         }),
         _ => None,
-    })
+    }
+}
+
+/// A blank's stated value whether or not its clause is selected for a test class: a scene asked for
+/// by name takes its procedure's stated parameters.
+fn stated_anyway(spec: &Spec, clause: &str, blank: &str) -> Option<Stated> {
+    spec.values_of(clause, blank).find_map(as_stated)
 }
 
 /// The statistic a clause states its limit as (its blank named `statistic`), if any. A statistic of

@@ -266,7 +266,8 @@ pub fn inputs(text: &str, reference_temperature_k: f64) -> Result<Inputs, TextEr
 }
 
 /// S0, the nominal scale factor of `output` from text, in SI: (rad/s)/V for analog and
-/// ratiometric, (rad/s)/LSB digital, (rad/s)/Hz frequency, rad/LSB (or rad/pulse) whole angle.
+/// ratiometric, (rad/s)/LSB digital, (rad/s)/Hz frequency, rad/LSB (or rad/pulse) whole angle; or
+/// its inverse as 5.3.2 allows ("7 mV/(deg/s)", "16384 LSB/(deg/s)"), inverted.
 pub fn scale_factor(output: &super::OutputType, text: &str) -> Result<f64, TextError> {
     use super::OutputType as O;
     use Dimension as D;
@@ -277,5 +278,10 @@ pub fn scale_factor(output: &super::OutputType, text: &str) -> Result<f64, TextE
         O::WholeAngle { .. } => div(D::ANGLE, D::COUNT),
         O::Rate => Some(D::DIMENSIONLESS),
     };
-    si("S0", text, d)
+    // 5.3.2: the scale factor may be written as its inverse ("16384 LSB/(deg/s)").
+    let inverse = d.and_then(|d| D::DIMENSIONLESS.checked_div(d));
+    si("S0", text, d).or_else(|e| match si("S0", text, inverse) {
+        Ok(x) if x != 0.0 && d != Some(D::DIMENSIONLESS) => Ok(1.0 / x),
+        _ => Err(e),
+    })
 }

@@ -20,6 +20,9 @@ pub struct Tolerance {
     pub nominal: Quantity,
     pub plus: Quantity,
     pub minus: Quantity,
+    /// Where this tolerance was computed from the writer's inverse (see [`Tolerance::inverse`]):
+    /// the tolerance as written, which is what prints.
+    pub written: Option<Box<Tolerance>>,
 }
 
 const TOLERANCE_SHAPE: &str = "a nominal value with a tolerance, like \"0 ± 20 deg/h\", \"23 +2/-1 degC\" or \"10 (deg/s)/V ± 500 ppm\"";
@@ -218,7 +221,46 @@ impl Tolerance {
             nominal,
             plus,
             minus,
+            written: None,
         })
+    }
+
+    /// The tolerance of the reciprocal 1/x, remembering this one as written: IEEE 1431-2004 5.3.2
+    /// lets the scale factor be stated as the inverse of its 8.3 form ("16384 LSB/(deg/s)" for
+    /// "(deg/s)/LSB"). x in [n − m, n + p] gives 1/x in [1/(n + p), 1/(n − m)] around 1/n, so a
+    /// relative ±t on x becomes −t/(1 + t), +t/(1 − t) on 1/x. A relative tolerance stays in its
+    /// unit (ppm, %); an absolute one is given in the reciprocal unit. `None` where the range of x
+    /// reaches zero (1/x has no finite bound) or the unit has no reciprocal (degC).
+    pub fn inverse(&self) -> Option<Tolerance> {
+        let unit = self.nominal.unit.inverse()?;
+        let n = self.nominal.si_difference();
+        let (low, high) = (n - self.minus_si(), n + self.plus_si());
+        if !(low * n > 0.0 && high * n > 0.0) {
+            return None;
+        }
+        let s0 = 1.0 / n;
+        // 1/x is decreasing: the upper end of x gives the lower end of 1/x.
+        let (plus, minus) = (1.0 / low - s0, s0 - 1.0 / high);
+        let half_width = |abs_si: f64, written: &Quantity| -> Quantity {
+            if self.is_relative() {
+                Quantity::new(abs_si / s0.abs() / written.unit.si_factor(), written.unit.clone())
+            } else {
+                Quantity::new(abs_si / unit.si_factor(), unit.clone())
+            }
+        };
+        let mut inverse = Self::from_quantities(
+            Quantity::new(s0 / unit.si_factor(), unit.clone()),
+            half_width(plus, &self.minus),
+            half_width(minus, &self.plus),
+        )
+        .ok()?;
+        inverse.written = Some(Box::new(self.clone()));
+        Some(inverse)
+    }
+
+    /// The tolerance as the writer wrote it: this one, or the inverse it was computed from.
+    pub fn as_written(&self) -> &Tolerance {
+        self.written.as_deref().unwrap_or(self)
     }
 
     /// Whether the half-widths are relative to the nominal (ppm, % of a dimensioned nominal).
@@ -328,6 +370,9 @@ impl fmt::Display for Tolerance {
     /// "0 ± 20 deg/h" and "23 +2/-1 degC" when all parts share one unit; otherwise each part with its
     /// own: "10 (deg/s)/V ± 500 ppm", "23 degC +2 degC/-1 K".
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(w) = &self.written {
+            return w.fmt(f);
+        }
         let same = self.plus.unit == self.nominal.unit && self.minus.unit == self.nominal.unit;
         let symmetric = self.plus == self.minus;
         match (same, symmetric) {
@@ -346,6 +391,52 @@ impl fmt::Display for Tolerance {
                 Explicit(&self.minus)
             ),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Relative difference, for comparing hand-computed bounds.
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
+    }
+
+    #[test]
+    fn a_relative_tolerance_on_the_inverse_is_asymmetric_on_the_scale_factor() {
+        // ±2 % on 1/S0 = 16384 LSB/(deg/s): S0 = 1/16384 (deg/s)/LSB, and by hand
+        // S0 runs from 1/(16384·1.02) to 1/(16384·0.98), i.e. −0.02/1.02 = −1.9608 % and
+        // +0.02/0.98 = +2.0408 % of S0.
+        let t = Tolerance::parse("16384 LSB/(deg/s) ± 2 %").unwrap_or_else(|e| panic!("{e}"));
+        let inv = t.inverse().expect("finite");
+        assert_eq!(inv.nominal.unit.canonical(), "(deg/s)/LSB");
+        assert!(close(inv.nominal.value(), 1.0 / 16384.0));
+        assert!(close(inv.plus.value(), 100.0 * 0.02 / 0.98), "{}", inv.plus);
+        assert!(close(inv.minus.value(), 100.0 * 0.02 / 1.02), "{}", inv.minus);
+        assert_eq!(inv.plus.unit.canonical(), "%");
+        let (lo, hi) = inv.bounds_si();
+        let deg = std::f64::consts::PI / 180.0;
+        assert!(close(lo, deg / (16384.0 * 1.02)) && close(hi, deg / (16384.0 * 0.98)));
+        // Printed as written.
+        assert_eq!(inv.to_string(), "16384 LSB/(deg/s) ± 2 %");
+    }
+
+    #[test]
+    fn an_absolute_tolerance_on_the_inverse_takes_the_reciprocal_unit() {
+        // 7 ± 0.5 mV/(deg/s): S0 = 1/7 (deg/s)/mV within [1/7.5, 1/6.5].
+        let t = Tolerance::parse("7 mV/(deg/s) ± 0.5 mV/(deg/s)").unwrap_or_else(|e| panic!("{e}"));
+        let inv = t.inverse().expect("finite");
+        assert_eq!(inv.nominal.unit.canonical(), "(deg/s)/mV");
+        assert!(close(inv.nominal.value(), 1.0 / 7.0));
+        assert!(close(inv.plus.value(), 1.0 / 6.5 - 1.0 / 7.0));
+        assert!(close(inv.minus.value(), 1.0 / 7.0 - 1.0 / 7.5));
+    }
+
+    #[test]
+    fn a_range_through_zero_has_no_inverse() {
+        let t = Tolerance::parse("1 LSB/(deg/s) ± 100 %").unwrap_or_else(|e| panic!("{e}"));
+        assert!(t.inverse().is_none());
     }
 }
 

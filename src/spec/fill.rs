@@ -100,14 +100,34 @@ pub(super) fn read(
     }
 }
 
+/// The units a blank accepts, in words: its alternatives, the other kinds it admits, and the
+/// inverses where the writer may state one (5.3.2 lists "(deg/s)/V, (deg/s)/Hz", admits the digital
+/// and whole-angle forms of 8.3, and each of their inverses).
 fn accepted(blank: &Blank) -> String {
-    let mut list = blank.units.join(", ");
+    let mut units: Vec<&str> = blank.units.iter().map(String::as_str).collect();
+    for k in &blank.kinds {
+        if !units.contains(&k.as_str()) {
+            units.push(k);
+        }
+    }
+    let mut list = units.join(", ");
     if blank.open_unit {
         list.push_str(if list.is_empty() {
             "any unit"
         } else {
             ", or another unit of the same kind"
         });
+    }
+    if blank.inverse {
+        let inverses: Vec<String> = units
+            .iter()
+            .filter_map(|u| Unit::parse(u).ok()?.inverse())
+            .map(|u| u.canonical().to_owned())
+            .collect();
+        list.push_str(&format!(
+            "; or the inverse of any of them ({}), inverted on load",
+            inverses.join(", ")
+        ));
     }
     list
 }
@@ -116,12 +136,14 @@ fn accepted(blank: &Blank) -> String {
 /// a warning), or wrong dimension (an error).
 /// `dims` are the dimensions the catalog admits for the value (an open list may admit more kinds than
 /// its listed units show, e.g. one scale factor kind per 8.3 output form); empty means those of `units`.
+#[allow(clippy::too_many_arguments)]
 fn check_unit(
     unit: &Unit,
     units: &[String],
     dims: &[Dimension],
     open: bool,
     what: &str,
+    takes: Option<String>,
     problems: &mut Vec<Problem>,
 ) -> bool {
     if units.is_empty() {
@@ -135,8 +157,11 @@ fn check_unit(
         || units.iter().any(|u| {
             Unit::parse_for(u, unit.dimension()).is_ok_and(|l| l.dimension() == unit.dimension())
         });
+    // An SI prefix of a listed unit is that unit at another scale ("mrad" where the standard lists
+    // "urad"): no reason to warn.
+    let prefix_of_listed = || units.iter().filter_map(listed).any(|l| l.shares_si_base(unit));
     if same_dimension {
-        if !open {
+        if !open && !prefix_of_listed() {
             problems.push(Problem {
                 code: "unit/not-in-standard-list",
                 severity: Severity::Warning,
@@ -155,7 +180,7 @@ fn check_unit(
                 "{what} is in {} ({}), but this blank takes {}",
                 unit.canonical(),
                 unit.dimension().name(),
-                units.join(", ")
+                takes.unwrap_or_else(|| units.join(", "))
             ),
         ));
         false
@@ -384,6 +409,7 @@ fn read_value(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
                 &blank.dimensions,
                 blank.open_unit,
                 &blank.name,
+                listed(blank),
                 problems,
             );
             Some(BlankValue::Quantity(q))
@@ -427,6 +453,7 @@ fn read_range(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option
                 &blank.dimensions,
                 blank.open_unit,
                 &blank.name,
+                listed(blank),
                 problems,
             );
             Some(BlankValue::Range(r))
@@ -481,8 +508,10 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
     } else {
         parse_for_blank::<Tolerance>(scalar(node, blank, problems)?, dims)
     };
+    let parsed = parsed.map(|t| inverted(blank, t, problems));
     match parsed {
-        Ok(t) => {
+        Ok(None) => None,
+        Ok(Some(t)) => {
             let what = format!("the nominal of {}", blank.name);
             check_unit(
                 &t.nominal.unit,
@@ -490,6 +519,7 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
                 &blank.dimensions,
                 blank.open_unit,
                 &what,
+                listed(blank),
                 problems,
             );
             if !blank.tolerance_units.is_empty() {
@@ -502,6 +532,7 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
                         &[],
                         blank.open_tolerance_unit,
                         &what,
+                        None,
                         problems,
                     );
                 }
@@ -513,6 +544,36 @@ fn read_tolerance(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
             None
         }
     }
+}
+
+/// The accepted units to name in a wrong-dimension error where the alternatives do not show them
+/// all (other kinds, inverses); `None` to name the alternatives.
+fn listed(blank: &Blank) -> Option<String> {
+    (blank.inverse || !blank.kinds.is_empty()).then(|| accepted(blank))
+}
+
+/// A tolerance written as the inverse of the blank's kinds (5.3.2: "16384 LSB/(deg/s) ± 2 %") is
+/// inverted (see [`Tolerance::inverse`]) and keeps its written form; any other stays as it is. `None`
+/// (with an error) where the inverse has no finite bound.
+fn inverted(blank: &Blank, t: Tolerance, problems: &mut Vec<Problem>) -> Option<Tolerance> {
+    let d = t.nominal.unit.dimension();
+    let inverse_kind = Dimension::DIMENSIONLESS
+        .checked_div(d)
+        .is_some_and(|inv| blank.dimensions.contains(&inv));
+    if !blank.inverse || blank.dimensions.contains(&d) || !inverse_kind {
+        return Some(t);
+    }
+    let inverse = t.inverse();
+    if inverse.is_none() {
+        problems.push(Problem::error(
+            "unit/wrong-dimension",
+            format!(
+                "{} is written as an inverse, {t}, whose range reaches zero, so the scale factor has no finite bound",
+                blank.name
+            ),
+        ));
+    }
+    inverse
 }
 
 fn read_statistic(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option<BlankValue> {

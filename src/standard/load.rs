@@ -191,6 +191,9 @@ struct RawBlank {
     choices: Vec<String>,
     #[serde(default)]
     open_choice: bool,
+    /// The writer may state the value as its inverse (see [`Blank::inverse`]).
+    #[serde(default)]
+    inverse: bool,
     /// When a release needs the blank (see [`Required`]); default `always`, and `if-stated` for a
     /// project parameter under `project`.
     #[serde(default)]
@@ -560,6 +563,8 @@ fn build(
                     open_tolerance_unit: b.open_tolerance_unit,
                     choices: b.choices.clone(),
                     open_choice: b.open_choice,
+                    kinds: b.dimension_of.clone(),
+                    inverse: b.inverse,
                     required: stated.clone().unwrap_or_else(|| {
                         if part == Part::Project && path.starts_with("project.") {
                             Required::IfStated

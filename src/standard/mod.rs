@@ -146,6 +146,12 @@ pub struct Blank {
     /// Serialized as their names ("angular rate").
     #[serde(serialize_with = "dimension_names", skip_deserializing)]
     pub dimensions: Vec<Dimension>,
+    /// One unit of each kind the nominal may have where the unit alternatives do not show them all
+    /// (the data's `dimension_of`; empty otherwise), for messages that list what is accepted.
+    pub kinds: Vec<String>,
+    /// The writer may state the value as its inverse (5.3.2: "LSB/(deg/s)" for "(deg/s)/LSB"); it is
+    /// inverted on load and printed as written.
+    pub inverse: bool,
     /// When a release needs the blank filled (the data's `required:`, default `always`).
     #[serde(skip_deserializing)]
     pub required: Required,

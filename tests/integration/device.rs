@@ -233,3 +233,61 @@ fn missing_scene_parameter_names_the_blank() {
     ]);
     assert_eq!(run.code, 2, "{}", run.stderr);
 }
+
+/// Regression: the drift scene read its record length and sample interval only from a 12.11.3.1
+/// node, which a clause-12 clause never has; they sit under `tests.drift_rate_series.setup`.
+#[test]
+fn the_drift_scene_reads_the_12_11_3_1_record_length_and_sample_interval() {
+    let name = "tactical-mems-digital.yaml";
+    let bytes = std::fs::read(root().join("examples").join(name)).expect("example readable");
+    let spec = cvgspec::spec::load(name, &bytes, Default::default())
+        .spec
+        .expect("example binds");
+    let p = cvgspec::device::SceneParameters::from_spec(&spec).expect("scene parameters");
+    // The example states a 12 h record sampled every 0.01 s.
+    close(p.duration.expect("record length"), 12.0 * HOUR, "duration");
+    close(
+        cvgspec::device::SceneParameters::drift_sample_rate(&spec).expect("sample interval"),
+        100.0,
+        "sample rate",
+    );
+}
+
+/// The same through the CLI on a short record: 10 s every 0.5 s is 20 samples, and the run needs no
+/// --duration or --sample-rate.
+#[test]
+fn simulate_spec_drift_takes_the_stated_record() {
+    let dir = std::env::temp_dir().join(format!("cvgspec-drift-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let spec = dir.join("short.yaml");
+    std::fs::write(
+        &spec,
+        "gyro:\n  mode: force-rebalance\n  output: digital\nrequirements:\n  scale_factor:\n    ranges:\n      - nominal: 16384 LSB/(deg/s) ± 2 %\n  drift_rate:\n    random:\n      angle_random_walk:\n        limit: 0.15 deg/sqrt(h)\ntests:\n  drift_rate_series:\n    setup:\n      axis: ira\n      orientation: vertical\n      duration: 10 s\n      sample_interval: 0.5 s\nproject:\n  latitude: 45 deg\n",
+    )
+    .expect("spec written");
+    let out = dir.join("drift.csv");
+    let run = cvgspec(&[
+        "simulate",
+        "--spec",
+        spec.to_str().expect("utf-8 path"),
+        "--scene",
+        "drift",
+        "--output",
+        out.to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(&out).expect("record written");
+    let rows = csv.lines().filter(|l| l.starts_with(|c: char| c.is_ascii_digit())).count();
+    assert_eq!(rows, 20, "{csv}");
+    // The scale factor was written as its inverse, 16384 LSB/(deg/s): the output word is the
+    // indicated rate in deg/s times 16384.
+    for line in csv.lines().skip(1) {
+        let cols: Vec<f64> = line.split(',').filter_map(|c| c.parse().ok()).collect();
+        let (rate, output) = (cols[1], cols[2]);
+        assert!(
+            (output - 16384.0 * rate).abs() <= 1e-9 * output.abs(),
+            "{line}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -12,6 +12,7 @@ mod catalog;
 mod common;
 mod consistency;
 mod device;
+mod inverse_scale_factor;
 mod model_equation;
 mod model_text;
 mod new_template;

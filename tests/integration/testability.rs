@@ -45,6 +45,21 @@ fn mounting_alignment_coarser_than_misalignment_limit() {
 }
 
 #[test]
+fn the_ira_to_fixture_alignment_of_11_1_2_2_enters_the_misalignment_test() {
+    // Regression: the rule read only the project's fixture accuracy. 2000 arcsec against a
+    // 100 arcsec limit: r = 2000 / (100 − 2000) is unbounded, an error.
+    let found = findings("misalignment-ira-fixture.yaml");
+    let (message, clauses, severity, line) =
+        parts(only(&found, "testability/misalignment-fixture"));
+    assert_eq!(severity, "error");
+    assert_eq!(line, 10);
+    assert!(clauses.contains(&"11.1.2.2".to_owned()), "{clauses:?}");
+    for text in ["IRA to fixture alignment 2000 arcsec", "2000 % of the limit"] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+}
+
+#[test]
 fn earth_rate_reliability_and_sample_rate() {
     let found = findings("inconsistent.yaml");
     // Ω_E cos 45° × 50 mrad = 7.292115e-5 × 0.7071 × 0.05 rad/s = 0.532 deg/h of a 1 deg/h limit:

@@ -1,5 +1,6 @@
-//! 12.12 misalignment test against 5.3.4.1: the fixture (11.1.2.2, project fixture accuracy) and the
-//! mounting perpendicularity of 12.12.3.1 enter the measured misalignment as systematic errors.
+//! 12.12 misalignment test against 5.3.4.1: the IRA to fixture alignment of 11.1.2.2, the fixture's
+//! alignment to the table (project fixture accuracy) and the mounting perpendicularity of 12.12.3.1
+//! enter the measured misalignment as systematic errors.
 
 use super::{judge, systematic_resolution};
 use crate::check::consistency::read::{cite, locate, quantity, show};
@@ -17,6 +18,15 @@ pub fn fixture(spec: &Spec) -> Vec<Diagnostic> {
             f,
             q.si_difference(),
             format!("mounting alignment {q} {}", cite(f)),
+        ));
+    }
+    // 11.1.2.2: the IRA's alignment to the fixture, kept under every test condition, is an error
+    // of the mounting that the 12.12 reduction does not remove.
+    if let Some((f, q)) = quantity(spec, "11.1.2.2", "IRA to fixture alignment") {
+        parts.push((
+            f,
+            q.si_difference(),
+            format!("IRA to fixture alignment {q} {}", cite(f)),
         ));
     }
     if let Some((f, q)) = quantity(spec, "X.11.fixture_alignment", "fixture alignment accuracy") {

@@ -10,10 +10,10 @@ clauses:
   - id: "3"
     title: Purpose
     role: purpose
-    summary: The system the gyro is a sensor in.
+    summary: The system the gyro is a sensor in (the standard names an inertial measurement unit; its list is open, so any system is written as text).
     sentence: "The gyro is a sensor in the following system: {document.application}."
     blanks:
-      - {path: document.application, name: "application", kind: choice, choices: [inertial-measurement-unit], open_choice: true}
+      - {path: document.application, name: "application", kind: text}
 
   - {id: "4", title: "Applicable documents", role: heading, path: documents, summary: "Documents that form part of the specification; the specification governs in a conflict."}
   - {id: "4.1", title: "Specifications", role: heading, key: specifications}
@@ -82,7 +82,7 @@ clauses:
     summary: Nominal scale factor and its tolerance, per input range if they differ.
     sentence: "The scale factor shall be {ranges.0.nominal}."
     blanks:
-      - {key: ranges.0.nominal, name: "scale factor", kind: tolerance, units: ["(deg/s)/V", "(deg/s)/Hz"], dimension_of: ["(deg/s)/V", "(deg/s)/Hz", "(deg/h)/LSB", "deg/LSB"], open_unit: true, tolerance_units: [ppm, "%"], open_tolerance_unit: true}
+      - {key: ranges.0.nominal, name: "scale factor", kind: tolerance, units: ["(deg/s)/V", "(deg/s)/Hz"], dimension_of: ["(deg/s)/V", "(deg/s)/Hz", "(deg/h)/LSB", "deg/LSB"], inverse: true, open_unit: true, tolerance_units: [ppm, "%"], open_tolerance_unit: true}
   - {id: "5.3.2.1", title: "Gyro scale factor errors", role: requirement, key: errors, summary: "Limits on the deviations of the scale factor from its nominal value."}
   - id: "5.3.2.1.1"
     title: Linearity error
