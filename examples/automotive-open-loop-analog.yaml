@@ -677,6 +677,13 @@ tests:
             additional:
               - -40 degC ± 2 degC
               - 85 degC ± 2 degC
+          # 5.3.3.1.2 d) is not stated, so a release does not need this ramp; it is the run whose
+          # reduction the reason of 5.3.3.1.2 d) computes, and `simulate --scene temperature` runs it.
+          ramp:
+            stabilization: 30 min
+            start: -40 degC ± 2 degC
+            end: 85 degC
+            rate: 2 degC/min
     measurement_noise:
       classes: [qualification]
     random_drift:

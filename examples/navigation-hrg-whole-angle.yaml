@@ -731,6 +731,13 @@ tests:
               - -10 degC ± 0.5 degC
               - 40 degC ± 0.5 degC
               - 71 degC ± 0.5 degC
+          # 5.3.3.1.2 d) is not stated, so a release does not need this ramp; it is the run whose
+          # reduction the reason of 5.3.3.1.2 d) computes, and `simulate --scene temperature` runs it.
+          ramp:
+            stabilization: 240 min
+            start: -40 degC ± 0.5 degC
+            end: 71 degC
+            rate: 0.5 degC/min
     measurement_noise:
       classes: [acceptance]
     random_drift:

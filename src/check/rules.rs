@@ -456,7 +456,10 @@ pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
         } else {
             format!(" [{}]", e.blank.units.join(", "))
         };
-        let what = format!("{} {}: {}{units} is empty", e.clause.id, e.clause.title, e.blank.name);
+        let what = format!(
+            "{} {}: {}{units} is empty",
+            e.clause.id, e.clause.title, e.blank.name
+        );
         let message = match need {
             Need::Always => format!(
                 "{what}; a release fills every blank the standard asks for in an included clause (or marks the clause `applicable: false` with a reason)"
@@ -480,7 +483,10 @@ pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
                 stated.join(", ")
             ),
             Need::When { decided } => {
-                format!("{what}; {}", condition_phrase(spec, &e.blank.required, decided))
+                format!(
+                    "{what}; {}",
+                    condition_phrase(spec, &e.blank.required, decided)
+                )
             }
         };
         out.push(

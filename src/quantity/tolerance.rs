@@ -243,7 +243,10 @@ impl Tolerance {
         let (plus, minus) = (1.0 / low - s0, s0 - 1.0 / high);
         let half_width = |abs_si: f64, written: &Quantity| -> Quantity {
             if self.is_relative() {
-                Quantity::new(abs_si / s0.abs() / written.unit.si_factor(), written.unit.clone())
+                Quantity::new(
+                    abs_si / s0.abs() / written.unit.si_factor(),
+                    written.unit.clone(),
+                )
             } else {
                 Quantity::new(abs_si / unit.si_factor(), unit.clone())
             }
@@ -413,7 +416,11 @@ mod tests {
         assert_eq!(inv.nominal.unit.canonical(), "(deg/s)/LSB");
         assert!(close(inv.nominal.value(), 1.0 / 16384.0));
         assert!(close(inv.plus.value(), 100.0 * 0.02 / 0.98), "{}", inv.plus);
-        assert!(close(inv.minus.value(), 100.0 * 0.02 / 1.02), "{}", inv.minus);
+        assert!(
+            close(inv.minus.value(), 100.0 * 0.02 / 1.02),
+            "{}",
+            inv.minus
+        );
         assert_eq!(inv.plus.unit.canonical(), "%");
         let (lo, hi) = inv.bounds_si();
         let deg = std::f64::consts::PI / 180.0;

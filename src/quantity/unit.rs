@@ -265,12 +265,23 @@ mod tests {
     #[test]
     fn si_prefixes_of_one_unit_share_their_base() {
         let u = |s: &str| Unit::parse(s).unwrap_or_else(|e| panic!("{s}: {e}"));
-        for (a, b) in [("mrad", "urad"), ("mm", "cm"), ("kHz", "Hz"), ("ms", "s"), ("mV", "V")] {
+        for (a, b) in [
+            ("mrad", "urad"),
+            ("mm", "cm"),
+            ("kHz", "Hz"),
+            ("ms", "s"),
+            ("mV", "V"),
+        ] {
             assert!(u(a).shares_si_base(&u(b)), "{a} {b}");
             assert!(u(b).shares_si_base(&u(a)), "{b} {a}");
         }
         // Same dimension, but not a prefix of one another.
-        for (a, b) in [("arcsec", "urad"), ("min", "s"), ("h", "s"), ("deg/h", "deg/s")] {
+        for (a, b) in [
+            ("arcsec", "urad"),
+            ("min", "s"),
+            ("h", "s"),
+            ("deg/h", "deg/s"),
+        ] {
             assert!(!u(a).shares_si_base(&u(b)), "{a} {b}");
         }
     }

@@ -136,7 +136,6 @@ fn accepted(blank: &Blank) -> String {
 /// a warning), or wrong dimension (an error).
 /// `dims` are the dimensions the catalog admits for the value (an open list may admit more kinds than
 /// its listed units show, e.g. one scale factor kind per 8.3 output form); empty means those of `units`.
-#[allow(clippy::too_many_arguments)]
 fn check_unit(
     unit: &Unit,
     units: &[String],
@@ -159,7 +158,12 @@ fn check_unit(
         });
     // An SI prefix of a listed unit is that unit at another scale ("mrad" where the standard lists
     // "urad"): no reason to warn.
-    let prefix_of_listed = || units.iter().filter_map(listed).any(|l| l.shares_si_base(unit));
+    let prefix_of_listed = || {
+        units
+            .iter()
+            .filter_map(listed)
+            .any(|l| l.shares_si_base(unit))
+    };
     if same_dimension {
         if !open && !prefix_of_listed() {
             problems.push(Problem {

@@ -41,12 +41,12 @@ fn siblings<'a>(
 /// Whether a condition holds for the document: `None` where what it reads is not stated.
 pub fn holds(spec: &Spec, condition: &Condition) -> Option<bool> {
     match condition {
-        Condition::Is { path, choices } => spec
-            .text_at(path)
-            .map(|v| choices.iter().any(|c| c == v)),
-        Condition::IsNot { path, choices } => spec
-            .text_at(path)
-            .map(|v| !choices.iter().any(|c| c == v)),
+        Condition::Is { path, choices } => {
+            spec.text_at(path).map(|v| choices.iter().any(|c| c == v))
+        }
+        Condition::IsNot { path, choices } => {
+            spec.text_at(path).map(|v| !choices.iter().any(|c| c == v))
+        }
         Condition::Stated(ids) => Some(ids.iter().any(|id| spec.includes(id))),
     }
 }

@@ -508,7 +508,11 @@ fn build(
         let mut blanks = Vec::new();
         for b in &c.blanks {
             let dimensions = blank_dimensions(&c.id, b)?;
-            let stated = b.required.as_deref().map(str::parse::<Required>).transpose();
+            let stated = b
+                .required
+                .as_deref()
+                .map(str::parse::<Required>)
+                .transpose();
             let stated = stated.map_err(|reason| DataError::Required {
                 id: c.id.clone(),
                 blank: b.name.clone(),
@@ -748,7 +752,9 @@ fn check_required(clauses: &[Clause]) -> Result<(), DataError> {
                         return Err(err(
                             c,
                             b,
-                            format!("one-of:{group} needs two or more blanks of the clause below one node"),
+                            format!(
+                                "one-of:{group} needs two or more blanks of the clause below one node"
+                            ),
                         ));
                     }
                 }
@@ -759,7 +765,11 @@ fn check_required(clauses: &[Clause]) -> Result<(), DataError> {
                         .flat_map(|o| o.blanks.iter())
                         .find(|o| &o.path == path && o.kind == BlankKind::Choice);
                     let Some(target) = target else {
-                        return Err(err(c, b, format!("the condition names {path}, which is no choice blank")));
+                        return Err(err(
+                            c,
+                            b,
+                            format!("the condition names {path}, which is no choice blank"),
+                        ));
                     };
                     if let Some(bad) = choices.iter().find(|ch| !target.choices.contains(ch)) {
                         return Err(err(c, b, format!("\"{bad}\" is not a choice of {path}")));
@@ -772,7 +782,11 @@ fn check_required(clauses: &[Clause]) -> Result<(), DataError> {
                             .any(|o| &o.id == id && o.role == ClauseRole::Requirement)
                     };
                     if let Some(bad) = ids.iter().find(|id| !requirement(id)) {
-                        return Err(err(c, b, format!("stated:{bad} names no clause-5 requirement")));
+                        return Err(err(
+                            c,
+                            b,
+                            format!("stated:{bad} names no clause-5 requirement"),
+                        ));
                     }
                 }
             }

@@ -277,7 +277,10 @@ fn simulate_spec_drift_takes_the_stated_record() {
     ]);
     assert_eq!(run.code, 0, "{}", run.stderr);
     let csv = std::fs::read_to_string(&out).expect("record written");
-    let rows = csv.lines().filter(|l| l.starts_with(|c: char| c.is_ascii_digit())).count();
+    let rows = csv
+        .lines()
+        .filter(|l| l.starts_with(|c: char| c.is_ascii_digit()))
+        .count();
     assert_eq!(rows, 20, "{csv}");
     // The scale factor was written as its inverse, 16384 LSB/(deg/s): the output word is the
     // indicated rate in deg/s times 16384.

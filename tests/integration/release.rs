@@ -38,7 +38,10 @@ fn paths(found: &[(String, String)]) -> Vec<&str> {
 fn always_a_blank_of_an_included_clause_is_needed() {
     let doc = "requirements:\n  input_rate_limits:\n    ranges:\n      - positive: 300 deg/s\n";
     let found = empty(doc, "requirements.input_rate_limits");
-    assert_eq!(paths(&found), ["requirements.input_rate_limits.ranges.0.negative"]);
+    assert_eq!(
+        paths(&found),
+        ["requirements.input_rate_limits.ranges.0.negative"]
+    );
     let doc = "requirements:\n  input_rate_limits:\n    ranges:\n      - {positive: 300 deg/s, negative: -300 deg/s}\n";
     assert!(empty(doc, "requirements.input_rate_limits").is_empty());
 }
@@ -138,7 +141,10 @@ fn when_the_open_loop_items_are_needed_only_for_an_open_loop_gyro() {
             "requirements.drift_rate.environmental.pickoff_asymmetry.open_loop.frequency_range",
         ]
     );
-    let found = empty(&format!("{}{env}", gyro("force-rebalance", "digital")), under);
+    let found = empty(
+        &format!("{}{env}", gyro("force-rebalance", "digital")),
+        under,
+    );
     assert_eq!(
         paths(&found),
         ["requirements.drift_rate.environmental.eigenfrequencies.limit"]
@@ -176,7 +182,11 @@ fn when_an_undecided_condition_needs_the_blank_and_says_what_to_state() {
     let q = "requirements:\n  drift_rate:\n    random:\n      quantization:\n";
     let found = empty(q, "requirements.drift_rate.random.quantization");
     assert_eq!(found.len(), 1, "{found:#?}");
-    assert!(found[0].1.contains("gyro.output is not stated"), "{}", found[0].1);
+    assert!(
+        found[0].1.contains("gyro.output is not stated"),
+        "{}",
+        found[0].1
+    );
 }
 
 #[test]
@@ -189,13 +199,15 @@ fn when_stated_the_ramp_setup_is_needed_only_with_a_ramp_requirement() {
     assert!(empty(&format!("{dt}{tests}"), under).is_empty());
     let ramp = "      temperature_ramp:\n        limit: 1800 (deg/h)/(degC/s)\n";
     let found = empty(&format!("{dt}{ramp}{tests}"), under);
+    let mut found_paths = paths(&found);
+    found_paths.sort_unstable();
     assert_eq!(
-        paths(&found),
+        found_paths,
         [
-            "tests.drift_rate_series.bias.sensitivities.setup.ramp.stabilization",
-            "tests.drift_rate_series.bias.sensitivities.setup.ramp.start",
             "tests.drift_rate_series.bias.sensitivities.setup.ramp.end",
             "tests.drift_rate_series.bias.sensitivities.setup.ramp.rate",
+            "tests.drift_rate_series.bias.sensitivities.setup.ramp.stabilization",
+            "tests.drift_rate_series.bias.sensitivities.setup.ramp.start",
         ]
     );
     assert!(found[0].1.contains("5.3.3.1.2.d"), "{}", found[0].1);
@@ -222,12 +234,18 @@ fn the_catalog_json_shows_required_per_blank() {
             .map(|b| b["required"].as_str().unwrap_or_default().to_owned())
             .unwrap_or_default()
     };
-    assert_eq!(blank("requirements.input_rate_limits.ranges.0.positive"), "always");
+    assert_eq!(
+        blank("requirements.input_rate_limits.ranges.0.positive"),
+        "always"
+    );
     assert_eq!(
         blank("requirements.scale_factor.errors.linearity.of_output"),
         "one-of:linearity"
     );
-    assert_eq!(blank("requirements.drift_rate.bias.trend.limit"), "if-stated");
+    assert_eq!(
+        blank("requirements.drift_rate.bias.trend.limit"),
+        "if-stated"
+    );
     assert_eq!(
         blank("requirements.electrical.output_signals.wave_shape.v1.maximum"),
         "when:gyro.output=incremental-angle|frequency"

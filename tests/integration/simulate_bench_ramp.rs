@@ -273,19 +273,19 @@ fn the_examples_ramp_limits_are_charged_their_dt_times_the_swing() {
         (
             "examples/automotive-open-loop-analog.yaml",
             "1800 (deg/h)/(degC/s)",
-            180,
+            179,
             "the DT limit 4 (deg/h)/degC over the 125 °C ramp at 2 degC/min alone charges 15000 (deg/h)/(degC/s) to the ramp sensitivity, 8.33 × its limit 1800 (deg/h)/(degC/s)",
         ),
         (
             "examples/navigation-hrg-whole-angle.yaml",
             "0.5 (deg/h)/(degC/s)",
-            198,
+            197,
             "the DT limit 0.0002 (deg/h)/degC over the 111 °C ramp at 0.5 degC/min alone charges 2.66 (deg/h)/(degC/s) to the ramp sensitivity, 5.33 × its limit 0.5 (deg/h)/(degC/s)",
         ),
         (
             "examples/tactical-mems-digital.yaml",
             "60 (deg/h)/(degC/s)",
-            184,
+            183,
             "the DT limit 0.25 (deg/h)/degC over the 125 °C ramp at 1 degC/min alone charges 1875 (deg/h)/(degC/s) to the ramp sensitivity, 31.2 × its limit 60 (deg/h)/(degC/s)",
         ),
     ] {

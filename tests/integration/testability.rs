@@ -15,6 +15,11 @@ fn drift_record_too_short_for_bias_instability() {
     for text in ["B limit 0.01 deg/h", "0.2 h", "72000 samples", "> 2"] {
         assert!(message.contains(text), "{text} in {message}");
     }
+    // It says why the drift bench of --simulate, which fits every cluster time, may disagree.
+    assert!(
+        message.contains("fits the coefficients over every cluster time"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -54,7 +59,10 @@ fn the_ira_to_fixture_alignment_of_11_1_2_2_enters_the_misalignment_test() {
     assert_eq!(severity, "error");
     assert_eq!(line, 10);
     assert!(clauses.contains(&"11.1.2.2".to_owned()), "{clauses:?}");
-    for text in ["IRA to fixture alignment 2000 arcsec", "2000 % of the limit"] {
+    for text in [
+        "IRA to fixture alignment 2000 arcsec",
+        "2000 % of the limit",
+    ] {
         assert!(message.contains(text), "{text} in {message}");
     }
 }

@@ -199,6 +199,8 @@ fn chi_square(p: f64, z: f64, nu: f64) -> f64 {
 
 /// 12.11.3.1 record length and sample interval against 5.3.3.2.a–c: for each stated coefficient, the
 /// best cluster time τ (octaves from the sample interval to half the record) and its resolution factor.
+/// It judges one cluster time, which is why it can call a coefficient unresolved that the drift bench
+/// of `check --simulate`, fitting every cluster time, resolves; the message says so.
 pub fn record_length(spec: &Spec) -> Vec<Diagnostic> {
     let (Some((df, duration)), Some((sf, interval))) = (
         quantity(spec, "12.11.3.1", "record length"),
@@ -249,7 +251,7 @@ pub fn record_length(spec: &Spec) -> Vec<Diagnostic> {
             None => (f64::INFINITY, "no cluster time fits".to_owned()),
         };
         let message = format!(
-            "{} limit {} {} is not resolved by a {duration} record {} sampled every {interval} {} ({samples} samples; Allan deviation {at}; the other stated coefficients taken at their limits)",
+            "{} limit {} {} is not resolved by a {duration} record {} sampled every {interval} {} ({samples} samples; Allan deviation {at}; the other stated coefficients taken at their limits); this reads the coefficient from the Allan deviation at that one cluster time, as a plain reading of 12.11.4.1.2 would, while the `check --simulate` drift bench fits the coefficients over every cluster time (12.11.4.1.2 b)) and can resolve it where this does not: a longer record or a shorter sample interval satisfies both",
             own.symbol,
             own.quantity,
             cite(own.filled),
