@@ -437,12 +437,11 @@ pub fn rule_of(code: &str) -> Option<&'static Rule> {
 }
 
 /// `--release`: an empty blank of an included, applicable clause is an error where the catalog's
-/// `required` says a release needs it (see [`crate::spec::Spec::release_needs`]): always, the first
-/// of an "and/or" group none of which is filled (one finding per group), a blank of a feature the
+/// `required` says a release needs it (see [`crate::spec::Spec::release_needs`]): always, each blank
+/// of an "and/or" group none of which is filled, a blank of a feature the
 /// writer states, or a blank whose condition on the mode, the output or the stated requirements
 /// holds. The project parameters under `project` are `if-stated`: the standard asks for none of them.
 pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
-    let mut groups_done: Vec<(String, String)> = Vec::new();
     let mut out = Vec::new();
     for e in &spec.empty {
         let applicable = crate::spec::layout::clause_at(&e.path)
@@ -464,20 +463,10 @@ pub fn empty_blanks(spec: &Spec) -> Vec<Diagnostic> {
             Need::Always => format!(
                 "{what}; a release fills every blank the standard asks for in an included clause (or marks the clause `applicable: false` with a reason)"
             ),
-            Need::OneOf(group) => {
-                let parent = e.path.rfind('.').map_or("", |i| &e.path[..i]).to_owned();
-                let key = (e.clause.id.clone(), parent);
-                if groups_done.contains(&key) {
-                    continue;
-                }
-                groups_done.push(key);
-                format!(
-                    "{} {}: none of {} is stated; a release states at least one of them (the clause reads \"and/or\")",
-                    e.clause.id,
-                    e.clause.title,
-                    group.join(", ")
-                )
-            }
+            Need::OneOf(group) => format!(
+                "{what}, as is every blank of its \"and/or\" group ({}); a release states at least one of them",
+                group.join(", ")
+            ),
             Need::Stated(stated) => format!(
                 "{what}; it belongs with {}, which the specification states, so a release fills it too (or leaves that group out)",
                 stated.join(", ")

@@ -165,6 +165,7 @@ impl Binder {
                         blank,
                         path: path.to_owned(),
                         location,
+                        needed: false,
                     });
                 }
             }
@@ -189,6 +190,7 @@ impl Binder {
                             blank,
                             path: path.to_owned(),
                             location: key.location,
+                            needed: false,
                         });
                     }
                     return;

@@ -105,13 +105,17 @@ pub struct EmptyBlank {
     pub path: String,
     /// Where the value belongs: the key when it is written empty, else the enclosing node.
     pub location: Location,
+    /// Whether a release needs it filled ([`Spec::release_needs`]), set once the whole document
+    /// is bound (a condition may read a value bound after this blank).
+    pub(crate) needed: bool,
 }
 
 impl EmptyBlank {
-    /// Whether leaving this blank empty is allowed even in a release: the project parameters under
-    /// `project` (the standard asks for none of them; each only serves the checks that need it).
+    /// Whether leaving this blank empty is allowed even in a release: the catalog's `required` does
+    /// not ask for it here (a project parameter, an optional group the writer leaves out, one of an
+    /// "and/or" group another fills, a blank whose condition does not hold).
     pub fn is_optional(&self) -> bool {
-        self.clause.part == crate::standard::Part::Project && self.path.starts_with("project.")
+        !self.needed
     }
 }
 
@@ -138,7 +142,15 @@ pub fn load(path: &str, bytes: &[u8], limits: Limits) -> Loaded {
             diagnostics: vec![*d],
         },
         Ok((text, root)) => {
-            let (spec, diagnostics) = bind::bind(&root);
+            let (mut spec, diagnostics) = bind::bind(&root);
+            let needed: Vec<bool> = spec
+                .empty
+                .iter()
+                .map(|e| spec.release_needs(e).is_some())
+                .collect();
+            for (e, n) in spec.empty.iter_mut().zip(needed) {
+                e.needed = n;
+            }
             Loaded {
                 source: Some(SourceFile {
                     path: path.to_owned(),

@@ -51,8 +51,9 @@ fn one_of_linearity_needs_one_figure_of_full_scale_and_or_of_output() {
     let linearity = "requirements:\n  scale_factor:\n    errors:\n      linearity:\n";
     let none = format!("{linearity}        statistic: maximum\n");
     let found = empty(&none, "requirements.scale_factor.errors.linearity");
-    // One finding for the group, naming both of its blanks.
-    assert_eq!(found.len(), 1, "{found:#?}");
+    // One finding per empty blank of the group (as the draft renders a placeholder for each), each
+    // naming the whole group.
+    assert_eq!(found.len(), 2, "{found:#?}");
     assert!(
         found[0].1.contains("linearity error of full scale")
             && found[0].1.contains("linearity error of output")

@@ -609,7 +609,13 @@ fn model_equation_form_is_the_one_check_and_eval_use() {
         let spec = loaded.spec.unwrap();
         assert_eq!(spec.equation_form().map(|f| f.output.as_str()), Some(form));
         let out = dir.path().join(name);
-        let run = render_into(&path.to_string_lossy(), &out, &["--format", "md"]);
+        // A draft: an incremental-angle output needs the Figure 2 wave shape the digital example
+        // leaves empty, which this test of 8.3 does not fill.
+        let run = render_into(
+            &path.to_string_lossy(),
+            &out,
+            &["--format", "md", "--draft"],
+        );
         assert_eq!(run.code, 0, "{}", run.stderr);
         let md = unescape(&std::fs::read_to_string(out.join("specification.md")).unwrap());
         let section = &clause_sections(&md)["8.3"];

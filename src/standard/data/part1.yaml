@@ -10,7 +10,7 @@ clauses:
   - id: "3"
     title: Purpose
     role: purpose
-    summary: The system the gyro is a sensor in (the standard names an inertial measurement unit; its list is open, so any system is written as text).
+    summary: The system the gyro is a sensor in (an inertial measurement unit or any other).
     sentence: "The gyro is a sensor in the following system: {document.application}."
     blanks:
       - {path: document.application, name: "application", kind: text}
