@@ -397,6 +397,14 @@ impl fmt::Display for Tolerance {
     }
 }
 
+impl FromStr for Tolerance {
+    type Err = QuantityError;
+
+    fn from_str(s: &str) -> Result<Tolerance, QuantityError> {
+        Tolerance::parse(s)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -444,13 +452,5 @@ mod tests {
     fn a_range_through_zero_has_no_inverse() {
         let t = Tolerance::parse("1 LSB/(deg/s) ± 100 %").unwrap_or_else(|e| panic!("{e}"));
         assert!(t.inverse().is_none());
-    }
-}
-
-impl FromStr for Tolerance {
-    type Err = QuantityError;
-
-    fn from_str(s: &str) -> Result<Tolerance, QuantityError> {
-        Tolerance::parse(s)
     }
 }

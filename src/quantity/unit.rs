@@ -242,6 +242,20 @@ fn enclosed(t: &str) -> bool {
     t.starts_with('(') && t.ends_with(')')
 }
 
+impl fmt::Display for Unit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.canonical)
+    }
+}
+
+impl FromStr for Unit {
+    type Err = UnitError;
+
+    fn from_str(s: &str) -> Result<Unit, UnitError> {
+        Unit::parse(s)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -284,19 +298,5 @@ mod tests {
         ] {
             assert!(!u(a).shares_si_base(&u(b)), "{a} {b}");
         }
-    }
-}
-
-impl fmt::Display for Unit {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.canonical)
-    }
-}
-
-impl FromStr for Unit {
-    type Err = UnitError;
-
-    fn from_str(s: &str) -> Result<Unit, UnitError> {
-        Unit::parse(s)
     }
 }
