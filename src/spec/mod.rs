@@ -10,6 +10,7 @@ mod fill;
 pub mod layout;
 mod load;
 pub mod node;
+mod required;
 
 use std::collections::BTreeMap;
 
@@ -17,6 +18,7 @@ pub use additions::{AddedRequirement, AddedTest, Additions, AdditionsSchema, Lin
 pub use bind::is_test as is_test_clause;
 pub use fill::{BlankValue, is_computed};
 pub use load::Limits;
+pub use required::{Need, holds};
 
 use crate::diagnostic::{Diagnostic, Location};
 use crate::quantity::Quantity;
@@ -105,22 +107,17 @@ pub struct EmptyBlank {
     pub path: String,
     /// Where the value belongs: the key when it is written empty, else the enclosing node.
     pub location: Location,
+    /// Whether a release needs it filled ([`Spec::release_needs`]), set once the whole document
+    /// is bound (a condition may read a value bound after this blank).
+    pub(crate) needed: bool,
 }
 
 impl EmptyBlank {
-    /// Whether leaving this blank empty is allowed even in a release: the project parameters under
-    /// `project` (the standard asks for none of them; each only serves the checks that need it)
-    /// and the optional document control (revision record, approvals, markings).
+    /// Whether leaving this blank empty is allowed even in a release: the catalog's `required` does
+    /// not ask for it here (a project parameter, an optional group the writer leaves out, one of an
+    /// "and/or" group another fills, a blank whose condition does not hold).
     pub fn is_optional(&self) -> bool {
-        self.clause.part == crate::standard::Part::Project
-            && (self.path.starts_with("project.")
-                || [
-                    "document.revisions.",
-                    "document.approvals.",
-                    "document.markings.",
-                ]
-                .iter()
-                .any(|p| self.path.starts_with(p)))
+        !self.needed
     }
 }
 
@@ -147,7 +144,15 @@ pub fn load(path: &str, bytes: &[u8], limits: Limits) -> Loaded {
             diagnostics: vec![*d],
         },
         Ok((text, root)) => {
-            let (spec, diagnostics) = bind::bind(&root);
+            let (mut spec, diagnostics) = bind::bind(&root);
+            let needed: Vec<bool> = spec
+                .empty
+                .iter()
+                .map(|e| spec.release_needs(e).is_some())
+                .collect();
+            for (e, n) in spec.empty.iter_mut().zip(needed) {
+                e.needed = n;
+            }
             Loaded {
                 source: Some(SourceFile {
                     path: path.to_owned(),

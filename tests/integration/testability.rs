@@ -15,6 +15,11 @@ fn drift_record_too_short_for_bias_instability() {
     for text in ["B limit 0.01 deg/h", "0.2 h", "72000 samples", "> 2"] {
         assert!(message.contains(text), "{text} in {message}");
     }
+    // It says why the drift bench of --simulate, which fits every cluster time, may disagree.
+    assert!(
+        message.contains("fits the coefficients over every cluster time"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -40,6 +45,24 @@ fn mounting_alignment_coarser_than_misalignment_limit() {
     }
     // 0.5 mrad = 103.13 arcsec; + 20 arcsec = 123 arcsec; √(103.13² + 20²) = 105 arcsec
     for text in ["= 123 arcsec", "root-sum-square 105 arcsec", "100 arcsec"] {
+        assert!(message.contains(text), "{text} in {message}");
+    }
+}
+
+#[test]
+fn the_ira_to_fixture_alignment_of_11_1_2_2_enters_the_misalignment_test() {
+    // Regression: the rule read only the project's fixture accuracy. 2000 arcsec against a
+    // 100 arcsec limit: r = 2000 / (100 − 2000) is unbounded, an error.
+    let found = findings("misalignment-ira-fixture.yaml");
+    let (message, clauses, severity, line) =
+        parts(only(&found, "testability/misalignment-fixture"));
+    assert_eq!(severity, "error");
+    assert_eq!(line, 10);
+    assert!(clauses.contains(&"11.1.2.2".to_owned()), "{clauses:?}");
+    for text in [
+        "IRA to fixture alignment 2000 arcsec",
+        "2000 % of the limit",
+    ] {
         assert!(message.contains(text), "{text} in {message}");
     }
 }

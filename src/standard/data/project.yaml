@@ -21,15 +21,15 @@ clauses:
     blanks:
       - {path: document.approvals.0.role, name: "approval role", kind: text}
       - {path: document.approvals.0.name, name: "name", kind: text}
-  - id: X.document.markings
-    title: Markings
+  - {id: X.document.distribution, title: "Distribution statement", role: project, summary: "Who may receive the documents; printed on every page of every document.", blanks: [{path: document.markings.distribution, name: "distribution statement", kind: text}]}
+  - id: X.document.export_control
+    title: Export control
     role: project
-    summary: "Distribution statement, export control and proprietary notice, printed on every page of every document."
+    summary: "The export-control regime of the documents and the gyro's classification under it; printed on every page of every document."
     blanks:
-      - {path: document.markings.distribution, name: "distribution statement", kind: text}
       - {path: document.markings.export_control, name: "export control regime", kind: choice, choices: [itar, ear, none]}
       - {path: document.markings.export_classification, name: "USML category or ECCN", kind: text}
-      - {path: document.markings.proprietary, name: "proprietary notice", kind: text}
+  - {id: X.document.proprietary, title: "Proprietary notice", role: project, summary: "The owner's notice on disclosure; printed on every page of every document.", blanks: [{path: document.markings.proprietary, name: "proprietary notice", kind: text}]}
   - {id: X.5.1.mode, title: "Operating mode", role: project, summary: "Open-loop, force-rebalance or whole-angle operation (1.3 defines the modes; no clause asks for it).", blanks: [{path: gyro.mode, name: "operating mode", kind: choice, choices: [open-loop, force-rebalance, whole-angle]}]}
   - {id: X.5.1.output, title: "Output type", role: project, summary: "The output type that selects the 8.3 model equation form.", blanks: [{path: gyro.output, name: "output type", kind: choice, choices: [analog, digital, frequency, ratiometric, incremental-angle]}]}
   - {id: X.5.1.quality_factor, title: "Resonator quality factor", role: project, summary: "Quality factor of the sense-mode resonance (for run-down and bandwidth checks).", blanks: [{path: project.quality_factor, name: "quality factor", kind: value}]}
