@@ -9,6 +9,7 @@ pub mod cli;
 pub mod data;
 pub mod device;
 pub mod diagnostic;
+pub mod export;
 pub mod model;
 pub mod output;
 pub mod quantity;

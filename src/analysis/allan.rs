@@ -18,6 +18,14 @@
 //! three local sums and the checkpoints' combination C2 − 2C1 + C0, a double-double pair evaluated
 //! once per block and cluster size (zero when the three points lie in one block).
 //!
+//! # Magnitude
+//! The record is multiplied by a power of two 2^−e that brings its largest magnitude into [1, 2)
+//! before anything else (exact: no bit of any sample changes but the exponent), and σ² is multiplied
+//! by 2^2e at the end, so records from 1e−300 to 1e300 are reduced without overflow or underflow of
+//! their sums and squares. A σ² outside the normal f64 range (σ beyond about 1.5e−154 … 1.3e154 in
+//! the record's unit) cannot be returned and is the error [`AllanError::OutOfRange`] naming that
+//! limit, never a silent 0 or ∞.
+//!
 //! # Cost
 //! One pass over the record for the local sums and the block totals (parallel over blocks); then M
 //! second differences per τ, each three subtractions and a fused multiply-add (four f64 per AVX
@@ -104,7 +112,15 @@ pub enum AllanError {
     TauNotMultiple { tau: f64, tau0: f64 },
     /// A requested τ is outside (0, (M − 1)/2 · T0).
     TauOutOfRange { tau: f64, max_tau: f64 },
+    /// σ²(τ) is outside the normal f64 range: σ is below [`MIN_DEVIATION`] or above
+    /// [`MAX_DEVIATION`] in the record's unit.
+    OutOfRange { tau: f64, adev: f64 },
 }
+
+/// The smallest Allan deviation whose variance is a normal f64 (√f64::MIN_POSITIVE).
+pub const MIN_DEVIATION: f64 = 1.491_668_146_240_041_3e-154;
+/// The largest Allan deviation whose variance is a finite f64 (√f64::MAX).
+pub const MAX_DEVIATION: f64 = 1.340_780_792_994_259_6e154;
 
 impl fmt::Display for AllanError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -130,6 +146,10 @@ impl fmt::Display for AllanError {
             AllanError::TauOutOfRange { tau, max_tau } => write!(
                 f,
                 "tau = {tau} s is outside the usable range: it must be positive and below (M-1)/2 sample intervals = {max_tau} s"
+            ),
+            AllanError::OutOfRange { tau, adev } => write!(
+                f,
+                "at tau = {tau} s the Allan deviation is about {adev:e} in the record's unit, outside {MIN_DEVIATION:e} .. {MAX_DEVIATION:e} where its variance is a normal number: give the samples in a unit that brings them nearer 1"
             ),
         }
     }
@@ -206,7 +226,7 @@ pub fn overlapping_allan_variance<T: Sample>(
 ) -> Result<AllanVariance, AllanError> {
     check_record(rate)?;
     let ns = cluster_sizes(rate.len(), tau0, taus)?;
-    Ok(allan_points(&BlockSums::copied(rate), tau0, &ns))
+    allan_points(&BlockSums::copied(rate), tau0, &ns)
 }
 
 /// [`overlapping_allan_variance`] of a record handed over by the caller: the local sums overwrite the
@@ -219,30 +239,120 @@ pub fn overlapping_allan_variance_owned(
 ) -> Result<AllanVariance, AllanError> {
     check_record(&rate)?;
     let ns = cluster_sizes(rate.len(), tau0, taus)?;
-    Ok(allan_points(&BlockSums::in_place(rate), tau0, &ns))
+    allan_points(&BlockSums::in_place(rate), tau0, &ns)
+}
+
+/// The overlapping Allan variance of a record cut into gap-free `segments` (ranges of `rate`, e.g.
+/// at dropped frames): each segment's sums of squared second differences and term counts are
+/// pooled per cluster size, σ² = Σ_s Σ_k (…)² / (2 n² Σ_s (M_s + 1 − 2n)), so no second difference
+/// spans a gap. The cluster sizes are those of the longest segment; a segment too short for a size
+/// adds no term to it. Each segment is copied into a work buffer in turn (memory: the record plus its
+/// longest segment).
+pub fn overlapping_allan_variance_segments(
+    rate: &[f64],
+    segments: &[std::ops::Range<usize>],
+    tau0: f64,
+    taus: &TauSet,
+) -> Result<AllanVariance, AllanError> {
+    let longest = segments.iter().map(|s| s.len()).max().unwrap_or(0);
+    if longest == 0 {
+        return Err(AllanError::Empty);
+    }
+    if let Some(index) = rate.iter().position(|v| !v.is_finite()) {
+        return Err(AllanError::NonFinite { index });
+    }
+    if max_cluster_size(longest) == 0 {
+        return Err(AllanError::TooFewSamples {
+            found: longest,
+            minimum: 4,
+        });
+    }
+    let ns = cluster_sizes(longest, tau0, taus)?;
+    // per cluster size: Σ (S_B − S_A)² (in the record's unit squared) and the number of terms
+    let mut pooled = vec![(0.0, 0usize); ns.len()];
+    let mut samples = 0;
+    for s in segments {
+        samples += s.len();
+        let fits: Vec<usize> = ns
+            .iter()
+            .copied()
+            .take_while(|&n| n <= max_cluster_size(s.len()))
+            .collect();
+        if fits.is_empty() {
+            continue;
+        }
+        let part = allan_points(&BlockSums::copied(&rate[s.clone()]), tau0, &fits)?;
+        for (slot, p) in pooled.iter_mut().zip(&part.points) {
+            let n = p.n as f64;
+            slot.0 += p.avar * 2.0 * n * n * p.terms as f64;
+            slot.1 += p.terms;
+        }
+    }
+    let points = ns
+        .iter()
+        .zip(pooled)
+        .map(|(&n, (sum, terms))| AllanPoint {
+            n,
+            tau: n as f64 * tau0,
+            avar: sum / (2.0 * (n as f64) * (n as f64) * terms as f64),
+            terms,
+        })
+        .collect();
+    Ok(AllanVariance {
+        samples,
+        tau0,
+        points,
+    })
 }
 
 /// σ²(τ) = Σ (S_B − S_A)² / (2 n² (M + 1 − 2n)) for each cluster size of `ns`.
-fn allan_points(record: &BlockSums, tau0: f64, ns: &[usize]) -> AllanVariance {
+/// The result is brought back from the record's scaled unit by 2^2e, checked to be a normal number
+/// (or an exact zero).
+fn allan_points(record: &BlockSums, tau0: f64, ns: &[usize]) -> Result<AllanVariance, AllanError> {
     let m = record.samples;
     let mut points = Vec::with_capacity(ns.len());
+    let unscale = 1.0 / record.scale;
     for batch in ns.chunks(TAU_BATCH) {
         let sums = record.sums_of_squared_differences(batch);
         for (&n, s) in batch.iter().zip(sums) {
             let terms = m + 1 - 2 * n;
+            let tau = n as f64 * tau0;
+            let scaled = s / (2.0 * (n as f64) * (n as f64) * terms as f64);
+            let avar = scaled * unscale * unscale;
+            if scaled != 0.0 && !(avar.is_finite() && avar >= f64::MIN_POSITIVE) {
+                return Err(AllanError::OutOfRange {
+                    tau,
+                    adev: scaled.sqrt() * unscale,
+                });
+            }
             points.push(AllanPoint {
                 n,
-                tau: n as f64 * tau0,
-                avar: s / (2.0 * (n as f64) * (n as f64) * terms as f64),
+                tau,
+                avar,
                 terms,
             });
         }
     }
-    AllanVariance {
+    Ok(AllanVariance {
         samples: m,
         tau0,
         points,
+    })
+}
+
+/// The power of two 2^−e that brings the largest |sample| of `rate` into [1, 2) (1 for a record of
+/// zeros); e is kept within ±1000 so that 2^−e and 2^e are both normal numbers.
+fn magnitude_scale<T: Sample>(rate: &[T]) -> f64 {
+    let max = rate
+        .par_iter()
+        .map(|v| v.to_f64().abs())
+        .reduce(|| 0.0, f64::max);
+    if max == 0.0 {
+        return 1.0;
     }
+    let e = (max.log2().floor() as i32).clamp(-1000, 1000);
+    // 2^−e built from its bits: exact
+    f64::from_bits(((1023 - e) as u64) << 52)
 }
 
 /// The prefix sums P(i) = Σ_{j<i} y_j (i = 0…M) of the centred record y, held as
@@ -257,28 +367,34 @@ struct BlockSums {
     checkpoints: Vec<(f64, f64)>,
     /// M.
     samples: usize,
+    /// The power of two the samples were multiplied by (see [`magnitude_scale`]).
+    scale: f64,
 }
 
 impl BlockSums {
     /// Turns the samples of `record` into local sums, in place.
     fn in_place(mut local: Vec<f64>) -> Self {
-        let (first, offset) = centring(&local);
-        let totals = scan(&mut local, |_, v| (v - first) - offset);
-        BlockSums::from_scan(local, &totals)
+        let scale = magnitude_scale(&local);
+        let (first, offset) = centring(&local, scale);
+        let totals = scan(&mut local, |_, v| (v * scale - first) - offset);
+        BlockSums::from_scan(local, &totals, scale)
     }
 
     /// The local sums of `rate` in a new buffer: the same operations as [`BlockSums::in_place`],
     /// reading each sample from `rate` instead of from its slot, so the same bits.
     fn copied<T: Sample>(rate: &[T]) -> Self {
-        let (first, offset) = centring(rate);
+        let scale = magnitude_scale(rate);
+        let (first, offset) = centring(rate, scale);
         let mut local = huge_page_buffer(rate.len());
-        let totals = scan(&mut local, |i, _| (rate[i].to_f64() - first) - offset);
-        BlockSums::from_scan(local, &totals)
+        let totals = scan(&mut local, |i, _| {
+            (rate[i].to_f64() * scale - first) - offset
+        });
+        BlockSums::from_scan(local, &totals, scale)
     }
 
     /// The checkpoints from the block totals of [`scan`]: C(b + 1) − C(b) is exactly the chain the
     /// local sums of block b come from.
-    fn from_scan(local: Vec<f64>, totals: &[[f64; 2]]) -> Self {
+    fn from_scan(local: Vec<f64>, totals: &[[f64; 2]], scale: f64) -> Self {
         let m = local.len();
         let blocks = m.div_ceil(BLOCK);
         let totals: Vec<f64> = totals.iter().flatten().copied().take(blocks).collect();
@@ -300,6 +416,7 @@ impl BlockSums {
             last,
             checkpoints,
             samples: m,
+            scale,
         }
     }
 
@@ -433,12 +550,13 @@ impl BlockSums {
 /// constant centres the record; this one keeps the local sums as small as the mean of all would (its
 /// error is far below the spread of a block's samples) and reads an eighth of the record's cache
 /// lines.
-fn centring<T: Sample>(rate: &[T]) -> (f64, f64) {
-    let first = rate[0].to_f64();
+/// The samples are taken multiplied by `scale`.
+fn centring<T: Sample>(rate: &[T], scale: f64) -> (f64, f64) {
+    let first = rate[0].to_f64() * scale;
     let offset = super::compensated::sum(
         rate.iter()
             .step_by(OFFSET_STRIDE)
-            .map(|v| v.to_f64() - first),
+            .map(|v| v.to_f64() * scale - first),
     ) / rate.len().div_ceil(OFFSET_STRIDE) as f64;
     (first, offset)
 }

@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use super::{EXIT_FINDINGS, EXIT_USAGE};
 use crate::analysis::allan::{
-    TauSet, overlapping_allan_variance, overlapping_allan_variance_owned,
+    TauSet, overlapping_allan_variance_owned, overlapping_allan_variance_segments,
 };
 use crate::analysis::allan_fit::{DriftCoefficients, fit_drift_coefficients};
 use crate::analysis::bias::{Orientation, drift_bias};
@@ -22,9 +22,12 @@ use crate::analysis::confidence::{NoiseType, variance_interval};
 use crate::analysis::misalignment::{PositionOutputs, input_axis_misalignment};
 use crate::analysis::psd::{Sided, welch_psd};
 use crate::analysis::scale_factor::{RateMeasurement, scale_factor};
-use crate::data::csv::{CsvTable, parse_csv};
-use crate::data::raw::{RawError, RawFormat, read_raw};
-use crate::data::{DEFAULT_SAMPLE_BUDGET, Samples, sample_rate_from_times};
+use crate::data::csv::{CsvOptions, CsvRows, Kind, Table, read_table};
+use crate::data::frames::FrameCounter;
+use crate::data::raw::{RawFile, RawFormat, View};
+use crate::data::record::{Record, RecordSpec};
+use crate::data::{DEFAULT_SAMPLE_BUDGET, Decimal, GapPolicy, ReadError};
+use crate::export::{ExportFormat, GyroNoise};
 use crate::quantity::{Dimension, Quantity, Unit};
 
 /// Reduce gyro test data as the Part II results subclauses prescribe.
@@ -46,6 +49,10 @@ enum Analysis {
         /// Confidence level of the intervals.
         #[arg(long, default_value_t = 0.95)]
         confidence: f64,
+        /// Print the gyro noise block a robotics tool reads instead of the table (conventions in
+        /// the README).
+        #[arg(long, value_enum)]
+        export: Option<ExportArg>,
     },
     /// 12.11.4.1.2 a) Welch power spectral density.
     Psd {
@@ -104,7 +111,7 @@ enum Analysis {
 
 #[derive(Debug, Args)]
 struct FileInput {
-    /// The data file (.csv).
+    /// The data file (.csv, .tsv).
     data: PathBuf,
     /// Human-readable or JSON output.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
@@ -112,24 +119,75 @@ struct FileInput {
     /// Largest number of rows or samples to read.
     #[arg(long, default_value_t = DEFAULT_SAMPLE_BUDGET)]
     max_samples: usize,
+    /// CSV cell separator: `,`, `;`, `tab` (default: from the header line).
+    #[arg(long)]
+    delimiter: Option<String>,
+    /// Decimal separator of the CSV numbers: `.` or `,` (a decimal comma needs `;` or tab between
+    /// cells).
+    #[arg(long, default_value = ".")]
+    decimal: String,
 }
 
 #[derive(Debug, Args)]
 struct SampleInput {
     #[command(flatten)]
     file: FileInput,
-    /// File format (default from the extension: .csv, .f64, .f32).
+    /// File format (default from the extension: .csv, .tsv, .f64, .f32).
     #[arg(long, value_enum)]
     input_format: Option<InputFormat>,
     /// CSV column holding the samples (default `rate`, else the only numeric column).
     #[arg(long)]
     column: Option<String>,
-    /// Sample rate, `100` or `100Hz` (default: from the CSV `time_s` column).
+    /// Sample rate, `100` or `100Hz` (default: from the CSV time channel).
     #[arg(long)]
     sample_rate: Option<String>,
-    /// Unit of the samples.
-    #[arg(long, default_value = "deg/s")]
-    unit: String,
+    /// CSV time channel giving the sample rate (default `time_s`, else `time`); it must increase.
+    #[arg(long)]
+    time_column: Option<String>,
+    /// CSV frame counter channel: a dropped or repeated frame is an error unless --gaps says else.
+    #[arg(long)]
+    frame_counter: Option<String>,
+    /// The count at which the frame counter wraps to 0 (e.g. 65536 for 16 bits).
+    #[arg(long, requires = "frame_counter")]
+    frame_modulus: Option<u64>,
+    /// At dropped frames: `error`, `split` (reduce the gap-free segments together) or `fill`
+    /// (interpolate linearly); repeated frames are dropped by split and fill.
+    #[arg(long, value_enum, default_value_t = GapsArg::Error, requires = "frame_counter")]
+    gaps: GapsArg,
+    /// Unit of the samples (default: the unit in the column's header, e.g. `rate [deg/s]`, else deg/s).
+    #[arg(long)]
+    unit: Option<String>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum ExportArg {
+    /// Kalibr imu.yaml gyro keys (continuous-time densities).
+    Kalibr,
+    /// OpenVINS kalibr_imu_chain.yaml gyro keys (continuous-time densities).
+    Openvins,
+    /// ORB-SLAM3 settings IMU.NoiseGyro, IMU.GyroWalk (continuous-time densities).
+    #[value(name = "orb-slam3")]
+    OrbSlam3,
+    /// Gazebo SDF imu angular_velocity noise (per-sample stddev).
+    Gazebo,
+}
+
+impl From<ExportArg> for ExportFormat {
+    fn from(a: ExportArg) -> ExportFormat {
+        match a {
+            ExportArg::Kalibr => ExportFormat::Kalibr,
+            ExportArg::Openvins => ExportFormat::OpenVins,
+            ExportArg::OrbSlam3 => ExportFormat::OrbSlam3,
+            ExportArg::Gazebo => ExportFormat::Gazebo,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum GapsArg {
+    Error,
+    Split,
+    Fill,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -141,6 +199,7 @@ enum OutputFormat {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum InputFormat {
     Csv,
+    Tsv,
     F64le,
     F32le,
 }
@@ -220,7 +279,8 @@ fn dispatch(analysis: &Analysis) -> Result<String, Failure> {
             input,
             taus,
             confidence,
-        } => allan(input, taus, *confidence),
+            export,
+        } => allan(input, taus, *confidence, *export),
         Analysis::Psd {
             input,
             segment,
@@ -270,36 +330,104 @@ fn quantity_for(text: &str, expected: Dimension, bare: &str, what: &str) -> Resu
         .map_err(|e| usage(format!("{what}: {e}")))
 }
 
-fn read_text(path: &Path) -> Result<String, Failure> {
-    std::fs::read_to_string(path).map_err(|e| usage(format!("cannot read {}: {e}", path.display())))
+/// The CSV options of the command line.
+fn csv_options(file: &FileInput, tsv: bool) -> Result<CsvOptions, Failure> {
+    let delimiter = match file.delimiter.as_deref() {
+        None if tsv => Some(b'\t'),
+        None => None,
+        Some("tab" | "\\t" | "\t") => Some(b'\t'),
+        Some(d) if d.len() == 1 && d != "\"" => Some(d.as_bytes()[0]),
+        Some(d) => {
+            return Err(usage(format!(
+                "--delimiter: `{d}` is not one character (or `tab`)"
+            )));
+        }
+    };
+    let decimal = match file.decimal.as_str() {
+        "." => Decimal::Point,
+        "," => Decimal::Comma,
+        d => return Err(usage(format!("--decimal: `{d}` is not `.` or `,`"))),
+    };
+    Ok(CsvOptions {
+        delimiter,
+        decimal,
+        budget: file.max_samples,
+    })
 }
 
-fn load_csv<'a>(text: &'a str, file: &FileInput) -> Result<CsvTable<'a>, Failure> {
-    parse_csv(text, file.max_samples).map_err(data)
+/// A data reader's failure: the file could not be read (exit 2) or holds bad data (exit 1).
+fn read_failure(path: &Path) -> impl Fn(ReadError) -> Failure + '_ {
+    move |e| match e {
+        ReadError::Io(e) => usage(format!("cannot read {}: {e}", path.display())),
+        ReadError::Data(d) => data(d),
+    }
 }
 
-/// The samples (in their file unit) and the sample rate in Hz.
-fn load_samples(input: &SampleInput) -> Result<(Samples, f64), Failure> {
-    let (samples, rate) = load_samples_with(input, true)?;
-    let rate = rate.ok_or_else(|| usage("no sample rate: pass --sample-rate".to_string()))?;
-    Ok((samples, rate))
+/// The CSV rows of a file.
+fn open_csv(file: &FileInput, tsv: bool) -> Result<CsvRows, Failure> {
+    CsvRows::open(&file.data, csv_options(file, tsv)?).map_err(read_failure(&file.data))
+}
+
+/// A table's columns (`wanted`: name, kind, optional).
+fn load_table(file: &FileInput, wanted: &[(&str, Kind, bool)]) -> Result<Table, Failure> {
+    let tsv = file.data.extension().is_some_and(|e| e == "tsv");
+    read_table(open_csv(file, tsv)?, wanted).map_err(data)
+}
+
+/// The samples of a record as read, and the sample rate in Hz when given or found.
+struct Loaded {
+    source: Source,
+    rate_hz: Option<f64>,
+    /// The unit of the samples: --unit, else the header's, else deg/s.
+    unit: Unit,
+}
+
+enum Source {
+    /// A CSV record (the rate channel and its gap-free segments).
+    Csv(Record),
+    /// A mapped raw file.
+    Raw(RawFile),
+}
+
+impl Loaded {
+    fn len(&self) -> usize {
+        match &self.source {
+            Source::Csv(r) => r.rate.len(),
+            Source::Raw(r) => r.len(),
+        }
+    }
+
+    /// The samples in the file's unit as one f64 buffer (gaps, if split, simply joined).
+    fn into_f64(self) -> Vec<f64> {
+        match self.source {
+            Source::Csv(r) => r.rate,
+            Source::Raw(r) => r.to_f64(),
+        }
+    }
+}
+
+/// The samples and the sample rate in Hz (an error without one).
+fn load_samples(input: &SampleInput) -> Result<(Loaded, f64), Failure> {
+    let loaded = load_samples_with(input, true)?;
+    let rate = loaded
+        .rate_hz
+        .ok_or_else(|| usage("no sample rate: pass --sample-rate".to_string()))?;
+    Ok((loaded, rate))
 }
 
 /// The samples and, if given or found (or an error when `need_rate`), the sample rate in Hz.
-fn load_samples_with(
-    input: &SampleInput,
-    need_rate: bool,
-) -> Result<(Samples, Option<f64>), Failure> {
+fn load_samples_with(input: &SampleInput, need_rate: bool) -> Result<Loaded, Failure> {
     let path = &input.file.data;
     let format = match input.input_format {
         Some(f) => f,
         None => match path.extension().and_then(|e| e.to_str()) {
-            Some("csv") => InputFormat::Csv,
+            Some("csv" | "txt") => InputFormat::Csv,
+            Some("tsv") => InputFormat::Tsv,
             Some("f64") => InputFormat::F64le,
             Some("f32") => InputFormat::F32le,
             _ => {
                 return Err(usage(format!(
-                    "cannot tell the format of {} from its extension: pass --input-format csv|f64le|f32le",
+                    "cannot tell the format of {} from its extension: pass --input-format csv|tsv|f64le|f32le",
                     path.display()
                 )));
             }
@@ -315,30 +443,50 @@ fn load_samples_with(
     {
         return Err(usage(format!("--sample-rate: {r} Hz is not positive")));
     }
+    let explicit_unit = input
+        .unit
+        .as_deref()
+        .map(|u| unit_for(u, Dimension::ANGULAR_RATE, "--unit"))
+        .transpose()?;
     match format {
-        InputFormat::Csv => {
-            let text = read_text(path)?;
-            let table = load_csv(&text, &input.file)?;
-            let column = table.sample_column(input.column.as_deref()).map_err(data)?;
-            let samples = table.numbers(&column).map_err(data)?;
-            let rate = match given_rate {
-                Some(r) => Some(r),
-                None if table.has_column("time_s") => {
-                    let times = table.numbers("time_s").map_err(data)?;
-                    if need_rate {
-                        Some(sample_rate_from_times(&times, &table.lines()).map_err(data)?)
-                    } else {
-                        None
-                    }
-                }
-                None if need_rate => {
-                    return Err(usage(
-                        "the CSV has no `time_s` column: pass --sample-rate".to_string(),
-                    ));
-                }
-                None => None,
+        InputFormat::Csv | InputFormat::Tsv => {
+            let rows = open_csv(&input.file, format == InputFormat::Tsv)?;
+            let has_time = input.time_column.is_some()
+                || ["time_s", "time"]
+                    .iter()
+                    .any(|t| rows.header().find(t).is_some());
+            if need_rate && given_rate.is_none() && !has_time {
+                return Err(usage(
+                    "the CSV has no `time_s` or `time` column: pass --sample-rate or --time-column"
+                        .to_string(),
+                ));
+            }
+            let spec = RecordSpec {
+                rate: input.column.clone(),
+                time: (input.time_column.is_some() || (need_rate && given_rate.is_none()))
+                    .then(|| input.time_column.clone()),
+                frames: input.frame_counter.as_ref().map(|c| FrameCounter {
+                    column: c.clone(),
+                    modulus: input.frame_modulus,
+                    policy: match input.gaps {
+                        GapsArg::Error => GapPolicy::Error,
+                        GapsArg::Split => GapPolicy::Split,
+                        GapsArg::Fill => GapPolicy::Fill,
+                    },
+                }),
             };
-            Ok((Samples::F64(samples), rate))
+            let record = Record::read(rows, &spec).map_err(read_failure(path))?;
+            let rate_hz = match (given_rate, record.sample_rate()) {
+                (Some(r), _) => Some(r),
+                (None, Some(r)) => Some(r.map_err(data)?),
+                (None, None) => None,
+            };
+            let unit = sample_unit(explicit_unit, record.unit.as_deref(), &record.rate_column)?;
+            Ok(Loaded {
+                source: Source::Csv(record),
+                rate_hz,
+                unit,
+            })
         }
         InputFormat::F64le | InputFormat::F32le => {
             if need_rate && given_rate.is_none() {
@@ -351,19 +499,38 @@ fn load_samples_with(
             } else {
                 RawFormat::F32le
             };
-            let mut f = std::fs::File::open(path)
-                .map_err(|e| usage(format!("cannot read {}: {e}", path.display())))?;
-            let bytes = f
-                .metadata()
-                .map_err(|e| usage(format!("cannot read {}: {e}", path.display())))?
-                .len();
-            let samples =
-                read_raw(&mut f, bytes, raw, input.file.max_samples).map_err(|e| match e {
-                    RawError::Io(e) => usage(format!("cannot read {}: {e}", path.display())),
-                    RawError::Data(d) => data(d),
-                })?;
-            Ok((samples, given_rate))
+            let file =
+                RawFile::open(path, raw, input.file.max_samples).map_err(read_failure(path))?;
+            Ok(Loaded {
+                source: Source::Raw(file),
+                rate_hz: given_rate,
+                unit: sample_unit(explicit_unit, None, "")?,
+            })
         }
+    }
+}
+
+/// The unit of the samples: `--unit` (which must agree with a unit in the header), else the
+/// header's, else deg/s.
+fn sample_unit(
+    explicit: Option<Unit>,
+    header: Option<&str>,
+    column: &str,
+) -> Result<Unit, Failure> {
+    let from_header = header
+        .map(|h| {
+            Unit::parse_for(h, Dimension::ANGULAR_RATE)
+                .map_err(|e| data(format!("column `{column}`: unit `{h}`: {e}")))
+        })
+        .transpose()?;
+    match (explicit, from_header) {
+        (Some(e), Some(h)) if e.si_factor() != h.si_factor() => Err(usage(format!(
+            "--unit {} disagrees with the unit `{}` in the header of `{column}`",
+            e.canonical(),
+            h.canonical()
+        ))),
+        (Some(u), _) | (None, Some(u)) => Ok(u),
+        (None, None) => Ok(fixed_unit("deg/s")),
     }
 }
 
@@ -428,6 +595,9 @@ struct Coefficient {
     ci_low: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     ci_high: Option<f64>,
+    /// Why a value is zero: said, never left for a reader to take as a measurement.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    note: Option<&'static str>,
 }
 
 impl FitJson {
@@ -440,6 +610,7 @@ impl FitJson {
                 unit: unit.canonical().to_string(),
                 ci_low: ci.map(|c| unit.from_si(c.0)),
                 ci_high: ci.map(|c| unit.from_si(c.1)),
+                note: (v == 0.0).then_some(ZERO_TERM),
             }
         };
         FitJson {
@@ -449,6 +620,53 @@ impl FitJson {
             R: term(c.r, ci[3], "(deg/h)/h"),
             Q: term(c.q, ci[4], "deg"),
         }
+    }
+}
+
+/// The note on a zero coefficient.
+const ZERO_TERM: &str = "zero: the fit resolves no such term in this record";
+
+impl AllanJson {
+    /// Every number is finite, or the command fails naming the first that is not (JSON would
+    /// otherwise hold `null` where a number belongs).
+    fn check_finite(&self) -> Result<(), Failure> {
+        let series = [
+            ("adev", &self.adev),
+            ("ci_low", &self.ci_low),
+            ("ci_high", &self.ci_high),
+        ];
+        for (name, values) in series {
+            if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(data(format!(
+                    "{name} at tau = {} s is {v}: not a number that can be reported",
+                    self.tau_s[i]
+                )));
+            }
+        }
+        for (fit, which) in [(&self.fit, "fit"), (&self.read_off, "read-off")] {
+            for (name, c) in fit.terms() {
+                for v in [Some(c.value), c.ci_low, c.ci_high].into_iter().flatten() {
+                    if !v.is_finite() {
+                        return Err(data(format!(
+                            "the {which} gives {name} = {v}: not a number that can be reported"
+                        )));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl FitJson {
+    fn terms(&self) -> [(&'static str, &Coefficient); 5] {
+        [
+            ("N", &self.N),
+            ("B", &self.B),
+            ("K", &self.K),
+            ("R", &self.R),
+            ("Q", &self.Q),
+        ]
     }
 }
 
@@ -464,26 +682,43 @@ fn parse_taus(text: &str) -> Result<TauSet, Failure> {
     }
 }
 
-fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Failure> {
-    let unit = unit_for(&input.unit, Dimension::ANGULAR_RATE, "--unit")?;
+fn allan(
+    input: &SampleInput,
+    taus: &str,
+    confidence: f64,
+    export: Option<ExportArg>,
+) -> Result<String, Failure> {
     let taus = parse_taus(taus)?;
     if !(confidence > 0.0 && confidence < 1.0) {
         return Err(usage(format!(
             "--confidence: {confidence} is not between 0 and 1"
         )));
     }
-    let (samples, rate_hz) = load_samples(input)?;
-    // σ² is homogeneous of degree 2: compute in the file's unit, then scale; an f64 record becomes
-    // the work buffer itself, an f32 record (half the memory) is widened into one
-    let avar = match samples {
-        Samples::F64(v) => overlapping_allan_variance_owned(v, 1.0 / rate_hz, &taus),
-        Samples::F32(v) => overlapping_allan_variance(&v, 1.0 / rate_hz, &taus),
+    let (loaded, rate_hz) = load_samples(input)?;
+    let unit = loaded.unit.clone();
+    // σ² is homogeneous of degree 2: compute in the file's unit, then scale; the record (widened
+    // to f64 from a mapped f32 file) becomes the work buffer itself; a record split at dropped
+    // frames pools its segments
+    let tau0 = 1.0 / rate_hz;
+    let avar = match &loaded.source {
+        Source::Csv(r) if r.segments.len() > 1 => {
+            overlapping_allan_variance_segments(&r.rate, &r.segments, tau0, &taus)
+        }
+        _ => overlapping_allan_variance_owned(loaded.into_f64(), tau0, &taus),
     }
     .map_err(data)?;
     let k2 = unit.si_factor() * unit.si_factor();
     let mut avar = avar;
     for p in &mut avar.points {
+        let file_unit = p.avar;
         p.avar *= k2;
+        if !p.avar.is_finite() || (file_unit != 0.0 && p.avar < f64::MIN_POSITIVE) {
+            return Err(data(format!(
+                "at tau = {} s the Allan variance in SI, {file_unit:e} ({}) x {k2:e}, is outside the normal f64 range: give the samples in a unit nearer their size",
+                p.tau,
+                unit.canonical()
+            )));
+        }
     }
     let adev_unit = fixed_unit("deg/h");
     let fitted = fit_drift_coefficients(&avar).ok();
@@ -537,6 +772,15 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
         fit: FitJson::new(&fit, intervals),
         read_off: FitJson::new(&read_off, [None; 5]),
     };
+    out.check_finite()?;
+    if let Some(format) = export {
+        let noise = GyroNoise {
+            noise_density: fit.n,
+            random_walk: fit.k,
+            sample_rate: rate_hz,
+        };
+        return crate::export::export(&noise, format.into()).map_err(data);
+    }
     if input.file.format == OutputFormat::Json {
         return json(&out);
     }
@@ -572,8 +816,11 @@ fn allan(input: &SampleInput, taus: &str, confidence: f64) -> Result<String, Fai
     ] {
         let _ = writeln!(
             s,
-            "  {name} = {:.6e} {}   (read-off {:.6e})",
-            f.value, f.unit, r.value
+            "  {name} = {:.6e} {}   (read-off {:.6e}){}",
+            f.value,
+            f.unit,
+            r.value,
+            f.note.map(|n| format!("   [{n}]")).unwrap_or_default()
         );
     }
     Ok(s)
@@ -594,22 +841,31 @@ struct PsdJson {
 }
 
 fn psd(input: &SampleInput, segment: Option<usize>, sided: SidedArg) -> Result<String, Failure> {
-    let unit = unit_for(&input.unit, Dimension::ANGULAR_RATE, "--unit")?;
-    let (samples, rate_hz) = load_samples(input)?;
+    let (loaded, rate_hz) = load_samples(input)?;
+    let unit = loaded.unit.clone();
     let sided = match sided {
         SidedArg::One => Sided::One,
         SidedArg::Two => Sided::Two,
     };
-    let p = match &samples {
-        Samples::F64(v) => welch_psd(v, rate_hz, segment, sided),
-        Samples::F32(v) => welch_psd(v, rate_hz, segment, sided),
+    let p = match &loaded.source {
+        Source::Csv(r) if r.segments.len() > 1 => {
+            return Err(usage(
+                "a Welch PSD needs one uniform record: read dropped frames with --gaps fill, not split"
+                    .to_string(),
+            ));
+        }
+        Source::Csv(r) => welch_psd(&r.rate, rate_hz, segment, sided),
+        Source::Raw(raw) => match raw.view() {
+            View::F64(v) => welch_psd(&v, rate_hz, segment, sided),
+            View::F32(v) => welch_psd(&v, rate_hz, segment, sided),
+        },
     }
     .map_err(data)?;
     let psd_unit = fixed_unit("(deg/h)^2/Hz");
     // the PSD is homogeneous of degree 2 in the samples
     let k2 = unit.si_factor() * unit.si_factor();
     let out = PsdJson {
-        samples: samples.len(),
+        samples: loaded.len(),
         sample_rate_hz: rate_hz,
         segment_len: p.segment_len,
         segments: p.segments,
@@ -652,7 +908,6 @@ fn bias(
     orientation: OrientationArg,
     latitude: Option<&str>,
 ) -> Result<String, Failure> {
-    let unit = unit_for(&input.unit, Dimension::ANGULAR_RATE, "--unit")?;
     let orientation = match orientation {
         OrientationArg::Up => Orientation::Up,
         OrientationArg::Down => Orientation::Down,
@@ -675,9 +930,12 @@ fn bias(
         }
         None => 0.0,
     };
-    let (samples, _) = load_samples_with(input, false)?;
-    let k = unit.si_factor();
-    let si = samples.to_f64_scaled(k);
+    let loaded = load_samples_with(input, false)?;
+    let k = loaded.unit.si_factor();
+    let mut si = loaded.into_f64();
+    for v in &mut si {
+        *v *= k;
+    }
     let b = drift_bias(&si, orientation, latitude).map_err(data)?;
     let out_unit = fixed_unit("deg/h");
     let out = BiasJson {
@@ -744,12 +1002,18 @@ fn group_means(keys: &[&str], values: &[f64]) -> Vec<f64> {
 fn scale_factor_cmd(file: &FileInput, unit: &str, output_unit: &str) -> Result<String, Failure> {
     let rate_unit = unit_for(unit, Dimension::ANGULAR_RATE, "--unit")?;
     let out_unit = Unit::parse(output_unit).map_err(|e| usage(format!("--output-unit: {e}")))?;
-    let text = read_text(&file.data)?;
-    let table = load_csv(&text, file)?;
-    let rates = table.numbers("table_rate").map_err(data)?;
-    let outputs = table.numbers("output").map_err(data)?;
-    let (rates, outputs) = if table.has_column("segment") {
-        let seg = table.texts("segment").map_err(data)?;
+    let mut table = load_table(
+        file,
+        &[
+            ("table_rate", Kind::Number, false),
+            ("output", Kind::Number, false),
+            ("segment", Kind::Text, true),
+        ],
+    )?;
+    let outputs = table.numbers.pop().unwrap_or_default();
+    let rates = table.numbers.pop().unwrap_or_default();
+    let (rates, outputs) = if !table.texts[0].is_empty() {
+        let seg: Vec<&str> = table.texts[0].iter().map(String::as_str).collect();
         (group_means(&seg, &rates), group_means(&seg, &outputs))
     } else {
         (rates, outputs)
@@ -862,15 +1126,20 @@ fn misalignment(
         None if plain => unit_for(unit, Dimension::ANGULAR_RATE, "--unit")?,
         None => Unit::one(),
     };
-    let text = read_text(&file.data)?;
-    let table = load_csv(&text, file)?;
-    let position = table.texts("position").map_err(data)?;
-    let direction = table.texts("direction").map_err(data)?;
-    let output = table.numbers("output").map_err(data)?;
-    let lines = table.lines();
+    let table = load_table(
+        file,
+        &[
+            ("position", Kind::Text, false),
+            ("direction", Kind::Text, false),
+            ("output", Kind::Number, false),
+        ],
+    )?;
+    let (position, direction) = (&table.texts[0], &table.texts[1]);
+    let output = &table.numbers[0];
+    let lines = &table.lines;
     let mut groups: [[Vec<f64>; 2]; 2] = Default::default();
-    for (i, ((p, d), o)) in position.iter().zip(&direction).zip(&output).enumerate() {
-        let pi = match *p {
+    for (i, ((p, d), o)) in position.iter().zip(direction).zip(output).enumerate() {
+        let pi = match p.as_str() {
             "0" => 0,
             "90" => 1,
             other => {
@@ -880,7 +1149,7 @@ fn misalignment(
                 )));
             }
         };
-        let di = match *d {
+        let di = match d.as_str() {
             "+" => 0,
             "-" => 1,
             other => {

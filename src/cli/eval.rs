@@ -1,5 +1,5 @@
 //! `cvgspec eval`: the 8.3 model equation at one operating point, each term's contribution, and the
-//! worst case over stated ranges.
+//! exact worst case over stated ranges (with the point where it occurs).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -209,6 +209,10 @@ fn report(c: &Coefficients, e: &Evaluation, wc: Option<&WorstCase>, unit: &Unit)
             "error": value(unit.from_si(w.error), unit.canonical()),
             "corner": corner,
         });
+        if let Some(side) = w.limit {
+            // the asymmetry's jump at I = 0: the extreme is approached from one side, not reached
+            r["worst_case"]["limit"] = json!(if side > 0.0 { "I -> 0+" } else { "I -> 0-" });
+        }
     }
     r
 }
@@ -247,6 +251,9 @@ fn human(r: &Value) -> String {
         s += &format!("worst-case error {}\n  at", q(&w["error"]));
         for c in w["corner"].as_array().into_iter().flatten() {
             s += &format!(" {}={}", c["input"].as_str().unwrap_or(""), q(c));
+        }
+        if let Some(l) = w["limit"].as_str() {
+            s += &format!(" (the limit as {l})");
         }
         s += "\n";
     }

@@ -1,48 +1,36 @@
-//! Readers of gyro data files: CSV with a header row, and raw little-endian f64/f32 sample files. Every
-//! defect is a located error (line and column, or sample index), never a poisoned number, and a sample
-//! budget bounds what a file may make the program allocate.
+//! Readers of gyro data files as test stations write them: CSV or TSV with a header row (quoted
+//! cells, `;`, tab or `,` between cells, `#` comment lines, units in the header as `rate [deg/s]`,
+//! several named channels, a decimal point or, when told, a decimal comma), and raw little-endian
+//! f64/f32 sample files at a stated rate, memory-mapped. Every defect is a located error (line and
+//! column, or sample index), never a poisoned number, and a sample budget bounds what a file may make
+//! the program allocate.
+//!
+//! Memory: a CSV is streamed row by row and keeps one f64 per row of each numeric channel used (plus
+//! the comment and gap positions); a raw file is mapped, not read into memory.
 
 pub mod csv;
+pub mod frames;
+pub mod header;
+pub mod number;
 pub mod raw;
+pub mod record;
+pub mod time;
 
 use std::fmt;
 
+pub use frames::GapPolicy;
+pub use number::Decimal;
+
 /// The default sample budget: 2·10⁸ samples (1.6 GB as f64, 0.8 GB as f32).
 pub const DEFAULT_SAMPLE_BUDGET: usize = 200_000_000;
-
-/// Samples as read: f32 files stay f32 so long records take half the memory.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Samples {
-    F64(Vec<f64>),
-    F32(Vec<f32>),
-}
-
-impl Samples {
-    pub fn len(&self) -> usize {
-        match self {
-            Samples::F64(v) => v.len(),
-            Samples::F32(v) => v.len(),
-        }
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    /// The samples as f64, each multiplied by `factor` (a unit conversion to SI).
-    pub fn to_f64_scaled(&self, factor: f64) -> Vec<f64> {
-        match self {
-            Samples::F64(v) => v.iter().map(|x| x * factor).collect(),
-            Samples::F32(v) => v.iter().map(|&x| f64::from(x) * factor).collect(),
-        }
-    }
-}
 
 /// A defect in a data file.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DataError {
     /// The CSV file has no header line.
     NoHeader,
+    /// Two header cells name the same column.
+    DuplicateColumn { name: String },
     /// A requested column is not in the header.
     MissingColumn {
         name: String,
@@ -50,17 +38,45 @@ pub enum DataError {
     },
     /// No column was named and the file does not have exactly one numeric column.
     NoSampleColumn { numeric: Vec<String> },
+    /// A line is not valid CSV (bad UTF-8, a quote left open).
+    Syntax { line: u64, message: String },
+    /// A row has more cells than the header.
+    ExtraCells {
+        line: u64,
+        found: usize,
+        expected: usize,
+        /// The cells look like numbers written with a decimal comma.
+        decimal_comma: bool,
+    },
     /// A cell is empty or the line has too few cells.
-    MissingCell { line: usize, column: String },
+    MissingCell { line: u64, column: String },
     /// A cell is not a number.
     NotANumber {
-        line: usize,
+        line: u64,
         column: String,
         found: String,
     },
+    /// A number written with a decimal comma where a decimal point is read.
+    DecimalComma {
+        line: u64,
+        column: String,
+        found: String,
+    },
+    /// A number written with a thousands separator.
+    ThousandsSeparator {
+        line: u64,
+        column: String,
+        found: String,
+    },
+    /// A header's unit is not a unit of the channel's quantity.
+    BadUnit {
+        column: String,
+        unit: String,
+        message: String,
+    },
     /// A cell is NaN or infinite.
     NonFiniteCell {
-        line: usize,
+        line: u64,
         column: String,
         found: String,
     },
@@ -70,20 +86,58 @@ pub enum DataError {
     TruncatedSample { bytes: u64, width: usize },
     /// The file holds more samples than the budget.
     TooManySamples { found: u64, budget: usize },
-    /// The time column's step at this line differs from the record's median step by more than 1 %.
+    /// The time channel does not increase at this line.
+    TimeNotIncreasing {
+        line: u64,
+        column: String,
+        previous: f64,
+        found: f64,
+    },
+    /// The time channel's step at this line differs from the record's median step by more than 1 %.
     TimeGap {
-        line: usize,
+        line: u64,
+        column: String,
         step_s: f64,
         expected_s: f64,
     },
-    /// The time column does not increase, so no sample rate follows.
-    NoSampleRate,
+    /// The time channel has fewer than two samples, so no sample rate follows.
+    NoSampleRate { column: String },
+    /// A frame counter cell is not a whole number in range.
+    BadFrameCounter {
+        line: u64,
+        column: String,
+        found: String,
+    },
+    /// The frame counter skips frames (dropped frames) at this line.
+    FramesDropped {
+        line: u64,
+        column: String,
+        previous: u64,
+        found: u64,
+        dropped: u64,
+    },
+    /// The frame counter repeats the previous frame at this line.
+    FrameRepeated {
+        line: u64,
+        column: String,
+        value: u64,
+    },
+    /// The frame counter goes back (and no modulus says it wrapped).
+    FrameBackwards {
+        line: u64,
+        column: String,
+        previous: u64,
+        found: u64,
+    },
 }
 
 impl fmt::Display for DataError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             DataError::NoHeader => write!(f, "the CSV file is empty: it needs a header line"),
+            DataError::DuplicateColumn { name } => {
+                write!(f, "the header names the column `{name}` twice")
+            }
             DataError::MissingColumn { name, available } => write!(
                 f,
                 "there is no column `{name}`; the header has: {}",
@@ -98,6 +152,25 @@ impl fmt::Display for DataError {
                 "no column `rate` and several numeric columns ({}): name one with --column",
                 numeric.join(", ")
             ),
+            DataError::Syntax { line, message } => write!(f, "line {line}: {message}"),
+            DataError::ExtraCells {
+                line,
+                found,
+                expected,
+                decimal_comma,
+            } => {
+                write!(
+                    f,
+                    "line {line}: {found} cells where the header has {expected}"
+                )?;
+                if *decimal_comma {
+                    write!(
+                        f,
+                        " (numbers with a decimal comma? separate the cells with `;` or a tab and pass --decimal ,)"
+                    )?;
+                }
+                Ok(())
+            }
             DataError::MissingCell { line, column } => {
                 write!(f, "line {line}, column `{column}`: the cell is empty")
             }
@@ -109,6 +182,27 @@ impl fmt::Display for DataError {
                 f,
                 "line {line}, column `{column}`: `{found}` is not a number"
             ),
+            DataError::DecimalComma {
+                line,
+                column,
+                found,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: `{found}` has a decimal comma where a decimal point is expected (pass --decimal , to read it)"
+            ),
+            DataError::ThousandsSeparator {
+                line,
+                column,
+                found,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: `{found}` has a thousands separator; write the number without one"
+            ),
+            DataError::BadUnit {
+                column,
+                unit,
+                message,
+            } => write!(f, "column `{column}`: unit `{unit}`: {message}"),
             DataError::NonFiniteCell {
                 line,
                 column,
@@ -128,17 +222,62 @@ impl fmt::Display for DataError {
                 f,
                 "the file holds {found} samples, more than the budget of {budget} (raise it with --max-samples)"
             ),
+            DataError::TimeNotIncreasing {
+                line,
+                column,
+                previous,
+                found,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: time {found} s after {previous} s: the time channel must increase"
+            ),
             DataError::TimeGap {
                 line,
+                column,
                 step_s,
                 expected_s,
             } => write!(
                 f,
-                "line {line}, column `time_s`: a time step of {step_s} s where the record's step is {expected_s} s (a gap in the record)"
+                "line {line}, column `{column}`: a time step of {step_s} s where the record's step is {expected_s} s (a gap in the record)"
             ),
-            DataError::NoSampleRate => write!(
+            DataError::NoSampleRate { column } => write!(
                 f,
-                "the `time_s` column does not increase, so it gives no sample rate: pass --sample-rate"
+                "the `{column}` column has fewer than two times, so it gives no sample rate: pass --sample-rate"
+            ),
+            DataError::BadFrameCounter {
+                line,
+                column,
+                found,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: `{found}` is not a frame count (a whole number from 0, below --frame-modulus)"
+            ),
+            DataError::FramesDropped {
+                line,
+                column,
+                previous,
+                found,
+                dropped,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: frame {found} follows frame {previous}: {dropped} frame(s) dropped (pass --gaps split or --gaps fill to read on)"
+            ),
+            DataError::FrameRepeated {
+                line,
+                column,
+                value,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: frame {value} repeats the previous frame (pass --gaps split or --gaps fill to drop repeats)"
+            ),
+            DataError::FrameBackwards {
+                line,
+                column,
+                previous,
+                found,
+            } => write!(
+                f,
+                "line {line}, column `{column}`: frame {found} follows frame {previous}: the counter goes back (if it wraps, pass --frame-modulus)"
             ),
         }
     }
@@ -146,30 +285,32 @@ impl fmt::Display for DataError {
 
 impl std::error::Error for DataError {}
 
-/// The sample rate (Hz) of uniformly spaced times, from their mean step; a step more than 1 % off the
-/// median step is a gap (the median, unlike the mean, is not moved by the gap itself).
-/// `lines[i]` is the file line of `times[i]`, for the error.
-pub fn sample_rate_from_times(times: &[f64], lines: &[usize]) -> Result<f64, DataError> {
-    if times.len() < 2 {
-        return Err(DataError::NoSampleRate);
-    }
-    let span = times[times.len() - 1] - times[0];
-    let step = span / (times.len() - 1) as f64;
-    if step.is_nan() || step <= 0.0 {
-        return Err(DataError::NoSampleRate);
-    }
-    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    steps.sort_by(f64::total_cmp);
-    let median = steps[steps.len() / 2];
-    for (i, w) in times.windows(2).enumerate() {
-        let d = w[1] - w[0];
-        if (d - median).abs() > 0.01 * median {
-            return Err(DataError::TimeGap {
-                line: lines.get(i + 1).copied().unwrap_or(0),
-                step_s: d,
-                expected_s: median,
-            });
+/// A data file that could not be read (exit 2) or holds bad data (exit 1).
+#[derive(Debug)]
+pub enum ReadError {
+    Io(std::io::Error),
+    Data(DataError),
+}
+
+impl fmt::Display for ReadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ReadError::Io(e) => write!(f, "{e}"),
+            ReadError::Data(e) => write!(f, "{e}"),
         }
     }
-    Ok(1.0 / step)
+}
+
+impl std::error::Error for ReadError {}
+
+impl From<DataError> for ReadError {
+    fn from(e: DataError) -> ReadError {
+        ReadError::Data(e)
+    }
+}
+
+impl From<std::io::Error> for ReadError {
+    fn from(e: std::io::Error) -> ReadError {
+        ReadError::Io(e)
+    }
 }

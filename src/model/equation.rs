@@ -199,8 +199,28 @@ impl Coefficients {
         ]
     }
 
+    /// D of 8.3 with every rate at zero: the sum of the rate terms that depend on no rate (the
+    /// worst case adds I and the cross-axis vibration term, which do).
+    pub(crate) fn drift_without_rates(&self, x: &Inputs) -> f64 {
+        let mut still = x.clone();
+        still.omega = [0.0; 3];
+        self.rate_terms(&still).iter().map(|t| t.1).sum()
+    }
+
+    /// 1 + εK0 + εT·ΔT + Sa·a: the part of 1 + εK (8.3) that depends on no rate.
+    pub(crate) fn scale_factor_without_rates(&self, x: &Inputs) -> f64 {
+        let terms = self.scale_factor_terms(x, 0.0);
+        1.0 + terms[0].1 + terms[1].1 + terms[2].1
+    }
+
+    /// The indicated rate per unit of `[I + D][1 + εK]⁻¹`: 1 for every form but the ratiometric,
+    /// whose `[1 + Kr·(Vref/Vp)]` the nominal scale factor does not remove.
+    pub(crate) fn form_gain(&self, x: &Inputs) -> Result<f64, ModelError> {
+        Ok(self.rate_per_output(x)? * self.output_per_rate(x)?)
+    }
+
     /// The inertial input I = ωIRA + ωXRA·sinΘY − ωYRA·sinΘX (8.3).
-    fn inertial_input(&self, x: &Inputs) -> f64 {
+    pub(crate) fn inertial_input(&self, x: &Inputs) -> f64 {
         x.omega[0] + x.omega[1] * self.misalignment_y.sin() - x.omega[2] * self.misalignment_x.sin()
     }
 

@@ -126,7 +126,7 @@ fn bad_records_exit_one_with_their_location() {
         (
             "empty.csv",
             "time_s,rate\n",
-            "the `time_s` column does not increase",
+            "the `time_s` column has fewer than two times",
         ),
         ("one.csv", "rate\n1.0\n", "1 sample"),
         (

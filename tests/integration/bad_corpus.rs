@@ -3,8 +3,9 @@
 //!
 //! tests/bad-inputs/cases.txt lists the cases, one a line:
 //! `FILE COMMAND EXIT CODES [MESSAGE…]`, where FILE is a file of the directory or `gen:NAME` (a large
-//! input generated here rather than committed), COMMAND is `check`, `check-release` or `allan`
-//! (`cvgspec analyze allan --sample-rate 100`), CODES the comma-separated diagnostic codes of
+//! input generated here rather than committed), COMMAND is `check`, `check-release`, `allan`
+//! (`cvgspec analyze allan --sample-rate 100`), `allan-time` (the rate from the file's time
+//! channel) or `allan-frames` (`allan` checking the `frame` counter channel), CODES the comma-separated diagnostic codes of
 //! `check --format json` (as a set; `-` for none or for `analyze`), and MESSAGE a fragment the
 //! output must contain.
 
@@ -42,6 +43,16 @@ impl Case {
             "check" => vec!["check", "--format", "json", path],
             "check-release" => vec!["check", "--release", "--format", "json", path],
             "allan" => vec!["analyze", "allan", "--sample-rate", "100", path],
+            "allan-time" => vec!["analyze", "allan", path],
+            "allan-frames" => vec![
+                "analyze",
+                "allan",
+                "--sample-rate",
+                "100",
+                "--frame-counter",
+                "frame",
+                path,
+            ],
             other => panic!("unknown command {other} in cases.txt"),
         }
     }
