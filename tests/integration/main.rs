@@ -1,5 +1,6 @@
 //! All integration tests in one binary (one link instead of many).
 
+mod allan_magnitude;
 mod analysis_allan;
 mod analysis_allan_large;
 mod analysis_cli;
