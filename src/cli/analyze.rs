@@ -476,6 +476,15 @@ fn load_samples_with(input: &SampleInput, need_rate: bool) -> Result<Loaded, Fai
                 }),
             };
             let record = Record::read(rows, &spec).map_err(read_failure(path))?;
+            if record.filled + record.repeated > 0 || record.segments.len() > 1 {
+                eprintln!(
+                    "note: {}: {} dropped frame(s) filled, {} repeated frame(s) dropped, {} gap-free segment(s)",
+                    path.display(),
+                    record.filled,
+                    record.repeated,
+                    record.segments.len()
+                );
+            }
             let rate_hz = match (given_rate, record.sample_rate()) {
                 (Some(r), _) => Some(r),
                 (None, Some(r)) => Some(r.map_err(data)?),
