@@ -1,5 +1,6 @@
 //! All integration tests in one binary (one link instead of many).
 
+mod allan_magnitude;
 mod analysis_allan;
 mod analysis_allan_large;
 mod analysis_cli;
@@ -12,6 +13,7 @@ mod bad_inputs;
 mod catalog;
 mod common;
 mod consistency;
+mod data_readers;
 mod device;
 mod limits_ids;
 mod inverse_scale_factor;
@@ -45,3 +47,4 @@ mod simulate_bench_sensitivity;
 mod simulate_support;
 mod spec_check;
 mod testability;
+mod worst_case_exact;
