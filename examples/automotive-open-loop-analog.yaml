@@ -22,7 +22,7 @@
 # - sense-mode Q of 2000 at 15.0 kHz gives a ring-down time constant Q/(π f) ≈ 42 ms; run-down time
 #   is not a requirement for this design (5.3.8 marked not applicable).
 document:
-  application: inertial-measurement-unit
+  application: inertial measurement unit
   model_number: AR-300A, part number 300-0300-02, change letter C
   specification_number: CVG-AUT-0300
   manufacturer: Example Inertial Sensors Ltd.

@@ -26,7 +26,7 @@
 # - Q = 1.0e7 at 4998 Hz gives a ring-down time constant Q/(π f) ≈ 637 s, above the 300 s run-down
 #   requirement; the wave keeps its angle through the 50 ms power interruption of 5.3.7.3.
 document:
-  application: inertial-measurement-unit
+  application: inertial measurement unit
   model_number: HN-5A, part number 500-0005-01, change letter B
   specification_number: CVG-NAV-0005
   manufacturer: Example Inertial Sensors Ltd.

@@ -25,7 +25,7 @@
 # - sense-mode Q of 20 000 at 21.5 kHz gives a ring-down time constant Q/(π f) ≈ 0.30 s, above the
 #   0.2 s run-down requirement.
 document:
-  application: inertial-measurement-unit
+  application: inertial measurement unit
   model_number: TG-490D, part number 100-4900-01, change letter A
   specification_number: CVG-TAC-0490
   manufacturer: Example Inertial Sensors Ltd.

@@ -11,8 +11,8 @@ use crate::quantity::{Dimension, Unit, UnitError};
 
 use super::{
     Blank, BlankKind, Catalog, Clause, ClauseRole, ComplianceRow, Condition, ModelForm, Note, Part,
-    Reference, ReferenceTarget, ReferenceTo, Required, Sentence, SentencePart, TestClass, TraceLink,
-    parent_id,
+    Reference, ReferenceTarget, ReferenceTo, Required, Sentence, SentencePart, TestClass,
+    TraceLink, parent_id,
 };
 
 /// Keys the specification loader handles on every clause node; no blank may use them.
@@ -691,7 +691,12 @@ fn build(
                     required: stated.clone().unwrap_or_else(|| {
                         // A project parameter only serves the checks that read it; the revision
                         // record, approvals and markings are the writer's to give.
-                        let optional = ["project.", "document.revisions.", "document.approvals.", "document.markings."];
+                        let optional = [
+                            "project.",
+                            "document.revisions.",
+                            "document.approvals.",
+                            "document.markings.",
+                        ];
                         if part == Part::Project && optional.iter().any(|p| path.starts_with(p)) {
                             Required::IfStated
                         } else {

@@ -233,7 +233,6 @@ impl ReferenceTo {
     }
 }
 
-
 /// When a release needs a blank filled: the standard's own conditions on its blanks, as data.
 /// Serialized as the data writes it: `always`, `one-of:<group>`, `if-stated`, `when:<condition>`.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

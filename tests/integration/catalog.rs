@@ -505,7 +505,7 @@ fn project_part_is_marked_and_separate() {
         let control = [
             "X.document.revisions",
             "X.document.approvals",
-            "X.document.markings",
+            "X.document.export_control",
         ];
         if !control.contains(&c.id.as_str()) {
             assert_eq!(c.blanks.len(), 1, "{}", c.id);

@@ -152,10 +152,16 @@ fn writer_text_keeps_its_structure_and_cannot_become_markup() {
     let precedence = &spec["5.2.1"];
     assert!(precedence.contains("1. the purchase order;\n2. this specification, with *its* drawings;\n3. the documents of clause 4."), "{precedence}");
     assert!(
-        precedence.contains("\\<script\\>alert(1)\\</script\\>"),
+        precedence.contains("<script>alert(1)</script>"),
         "{precedence}"
     );
-    assert!(precedence.contains("\\# not a heading"), "{precedence}");
+    assert!(precedence.contains("# not a heading"), "{precedence}");
+    // In the Markdown itself both are escaped, so neither becomes markup.
+    assert!(
+        r.spec_md
+            .contains("Raw \\<script\\>alert(1)\\</script\\> stays text")
+    );
+    assert!(r.spec_md.contains("\n\\# not a heading\n"));
     // HTML: an ordered list, emphasis, and the script as text.
     assert!(
         r.spec_html.contains("<ol>\n<li>the purchase order;</li>"),
@@ -220,7 +226,7 @@ const REFERENCES: [(&str, &str); 55] = [
     ("12.10.4", "5.3.2.1.1"),
     ("12.11.3.2", "5.3.3.1.1 b)"),
     ("12.11.4.1.1", "5.3.3.1.1 a)"),
-    ("12.11.4.1.2", "5.3.3.2 a), 5.3.3.2 b) and 5.3.3.2 c)"),
+    ("12.11.4.1.2", "5.3.3.2 a), 5.3.3.2 b)"),
     ("12.11.4.2", "5.3.3.1.1 b)"),
     ("12.11.4.3.1", "5.3.3.1.2 b)"),
     ("12.11.4.3.2", "5.3.3.1.2 d)"),
@@ -287,6 +293,7 @@ fn clause_references_name_what_their_blank_asks_for() {
         } else {
             text.contains(&format!(" {expected}."))
                 || text.contains(&format!(" {expected} is reached."))
+                || text.contains(&format!(" {expected} and "))
         };
         assert!(ok, "{clause}: expected {expected:?} in:\n{text}");
         checked += 1;
@@ -296,6 +303,8 @@ fn clause_references_name_what_their_blank_asks_for() {
         assert!(!text.contains(never), "{clause} names {never}:\n{text}");
     }
     assert_eq!(checked, REFERENCES.len() - 1);
+    // The tactical gyro states N, B and K (5.3.3.2 d) to f) do not apply).
+    assert!(flat(&sections["12.11.4.1.2"]).contains("of 5.3.3.2 a), 5.3.3.2 b) and 5.3.3.2 c)."));
     assert!(!r.proc_md.contains("requirements of not applicable"));
 }
 
@@ -415,7 +424,7 @@ fn values_are_typeset_and_no_input_syntax_leaks() {
     let path = common::root().join("examples/tactical-mems-digital.yaml");
     let r = render(&path, dir.path(), &[]);
     let spec = clause_sections(&r.spec_md);
-    // The example writes "±" as `sign: plus-minus` and `limit: 25 deg/h`; -40 .. 85 degC; 1e-9 s.
+    // The example writes "±" as `sign: plus-minus` and `limit: 25 deg/h`; -40 .. 85 degC; 1e-8 cm^3/s.
     assert!(
         spec["5.3.3.1.1"].contains("within ±25 °/h"),
         "{}",
@@ -427,9 +436,9 @@ fn values_are_typeset_and_no_input_syntax_leaks() {
         spec["5.3.2.2.1"]
     );
     assert!(
-        spec["5.5.6"].contains("between 1 × 10⁻⁹ s and 20 × 10⁻⁹ s"),
+        spec["5.4.5"].contains("1 × 10⁻⁸ cm³/s"),
         "{}",
-        spec["5.5.6"]
+        spec["5.4.5"]
     );
     assert!(
         spec["5.3.2.1.3"].contains("within 300 ppm (1σ)"),

@@ -111,7 +111,7 @@ clauses:
     blanks:
       - {key: limit, name: "repeatability", kind: value, units: [ppm, "%"]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
-      - {key: conditions, name: "conditions between the periods of operation", kind: text}
+      - {key: conditions, name: "conditions between the periods of operation", kind: text, required: if-stated}
   - id: "5.3.2.1.4"
     title: Stability
     role: requirement
@@ -178,7 +178,7 @@ clauses:
       - {key: trend.period, name: "trend period", kind: value, units: [h], open_unit: true, required: if-stated}
       - {key: repeatability.limit, name: "bias repeatability", kind: value, units: [deg/h], open_unit: true}
       - {key: repeatability.statistic, name: "repeatability statistic", kind: statistic, choices: [peak-to-peak, 1-sigma], open_choice: true}
-      - {key: repeatability.conditions, name: "conditions between the repeated runs", kind: text}
+      - {key: repeatability.conditions, name: "conditions between the repeated runs", kind: text, required: if-stated}
   - {id: "5.3.3.1.2", title: "Environmentally sensitive drift rate, E", role: requirement, path: requirements.drift_rate.environmental, summary: "Limits on drift rate changes caused by the environment."}
   - id: "5.3.3.1.2.a"
     title: Drift rate acceleration sensitivity, Da
@@ -281,7 +281,7 @@ clauses:
     blanks:
       - {key: limit, name: "misalignment repeatability", kind: value, units: [arcsec, urad]}
       - {key: statistic, name: "statistic", kind: statistic, choices: [maximum-spread, 1-sigma], open_choice: true}
-      - {key: conditions, name: "conditions between the repeated runs", kind: text}
+      - {key: conditions, name: "conditions between the repeated runs", kind: text, required: if-stated}
   - {id: "5.3.4.3", title: "IA alignment sensitivities", role: requirement, key: sensitivities, summary: "Misalignment changes caused by temperature, gradients, acceleration, vibration and other environments."}
   - id: "5.3.5"
     title: Operating temperature
