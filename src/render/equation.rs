@@ -73,7 +73,7 @@ impl M {
             }
             Sup(b, s) => {
                 b.text(out);
-                out.push_str(&superscript(s));
+                out.push_str(&super::typeset::superscript(s));
             }
             Row(items) => {
                 for i in items {
@@ -82,25 +82,6 @@ impl M {
             }
         }
     }
-}
-
-fn superscript(s: &str) -> String {
-    s.chars()
-        .map(|c| match c {
-            '−' | '-' => '⁻',
-            '0' => '⁰',
-            '1' => '¹',
-            '2' => '²',
-            '3' => '³',
-            '4' => '⁴',
-            '5' => '⁵',
-            '6' => '⁶',
-            '7' => '⁷',
-            '8' => '⁸',
-            '9' => '⁹',
-            other => other,
-        })
-        .collect()
 }
 
 /// Invisible times, printed "·" in the linear form.
@@ -215,7 +196,7 @@ pub fn equations(form: &ModelForm) -> Vec<Equation> {
             let mut text = String::new();
             row.text(&mut text);
             Equation {
-                text: text.replace('\u{2061}', " ").replace("sin ", "sin "),
+                text: text.replace('\u{2061}', " "),
                 mathml,
             }
         })

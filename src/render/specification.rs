@@ -79,7 +79,7 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
     match c.id.as_str() {
         "6.1" => out.push(classes_table(tests)),
         "6.2.1" => out.extend(acceptance_list(tests)),
-        "6.6" => out.push(tests_table(tests)),
+        "6.6" => out.push(tests_table(tests, true)),
         "8.3" => out.extend(model_equation(spec)),
         _ => {}
     }
@@ -130,15 +130,20 @@ fn acceptance_list(tests: &[TestRow]) -> Vec<Block> {
     }]
 }
 
-/// 6.6: each included test method, its procedure, classes and what it verifies. Each row is the
-/// anchor of its test method, so references to 6.6 subclauses land on it.
-fn tests_table(tests: &[TestRow]) -> Block {
+/// 6.6 (and clause 10 of the test procedure): each included test method, its procedure, classes
+/// and what it verifies. In the specification (`rows_are_targets`) each row is the anchor of its
+/// test method, so references to 6.6 subclauses land on it; elsewhere the test links there.
+pub fn tests_table(tests: &[TestRow], rows_are_targets: bool) -> Block {
     let rows = tests
         .iter()
         .map(|t| Row {
-            anchor: Some(t.reference().anchor),
+            anchor: rows_are_targets.then(|| t.reference().anchor),
             cells: vec![
-                vec![Inline::text(t.id.clone())],
+                if rows_are_targets {
+                    vec![Inline::text(t.id.clone())]
+                } else {
+                    vec![Inline::Ref(t.reference())]
+                },
                 vec![Inline::text(t.title.clone())],
                 match &t.procedure {
                     Some(p) => vec![Inline::Ref(model::clause_ref(p))],

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
-use super::model::{self, Block, Document, Inline, Kind, Row, Table};
+use super::model::{self, Block, Document, Inline, Kind};
 use super::sections::{self, Stated};
 use super::specification::{self, TestRow};
 use super::{control, writer_text};
@@ -92,37 +92,7 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
         out.push(Block::words(
             "The tests of this procedure and the requirements each one verifies:",
         ));
-        out.push(Block::Table(Table {
-            header: vec![
-                "Test method".into(),
-                "Title".into(),
-                "Procedure".into(),
-                "Classes".into(),
-                "Verifies".into(),
-            ],
-            rows: tests
-                .iter()
-                .map(|t| Row {
-                    anchor: None,
-                    cells: vec![
-                        vec![Inline::Ref(t.reference())],
-                        vec![Inline::text(t.title.clone())],
-                        match &t.procedure {
-                            Some(p) => vec![Inline::Ref(model::clause_ref(p))],
-                            None => vec![Inline::text("writer-added")],
-                        },
-                        vec![Inline::text(
-                            t.classes
-                                .iter()
-                                .map(|c| specification::class_title(c))
-                                .collect::<Vec<_>>()
-                                .join(", "),
-                        )],
-                        specification::refs(&t.verifies),
-                    ],
-                })
-                .collect(),
-        }));
+        out.push(specification::tests_table(tests, false));
     }
     out.extend(specification::project_parameters(stated, &c.id));
     out

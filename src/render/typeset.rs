@@ -169,10 +169,12 @@ fn minus(text: &str) -> String {
     }
 }
 
-fn superscript(digits: &str) -> String {
+/// Digits and a minus sign as superscripts ("−6" → "⁻⁶").
+pub fn superscript(digits: &str) -> String {
     digits
         .chars()
         .map(|c| match c {
+            '−' | '-' => '⁻',
             '0' => '⁰',
             '1' => '¹',
             '2' => '²',
