@@ -164,7 +164,7 @@ pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Documen
             .map(|r| Row {
                 anchor: Some(format!("row-{}", model::anchor(&r.requirement))),
                 cells: [
-                    vec![Inline::Ref(requirement_ref(spec, &r.requirement))],
+                    vec![Inline::Ref(model::clause_ref(&r.requirement))],
                     vec![Inline::text(r.title.clone())],
                     join(r.stated.iter().map(|s| Inline::Value(s.clone())), "; "),
                     vec![Inline::text(r.verification)],
@@ -217,11 +217,6 @@ pub fn status_text(r: &MatrixRow) -> String {
     } else {
         format!("{}: {}", r.status.words(), r.reason)
     }
-}
-
-fn requirement_ref(spec: &Spec, id: &str) -> model::Ref {
-    let _ = spec;
-    model::clause_ref(id)
 }
 
 /// A test's link: a 6.6 method's row in the specification, a writer-added test in the procedure.
