@@ -81,6 +81,12 @@ pub const SUPPLIER_COLUMNS: [&str; 3] = [
 /// The rows of the matrix.
 pub fn rows(stated: &Stated<'_>, trace: &[TraceEntry]) -> Vec<MatrixRow> {
     let spec = stated.spec();
+    let written: BTreeMap<&str, &str> = spec
+        .additions
+        .requirements
+        .iter()
+        .map(|r| (r.id.as_str(), r.statement.as_str()))
+        .collect();
     let mut by_row: BTreeMap<&str, Vec<String>> = BTreeMap::new();
     for f in &spec.values {
         if let Some(owner) = row_owner(&f.clause.id) {
@@ -94,12 +100,14 @@ pub fn rows(stated: &Stated<'_>, trace: &[TraceEntry]) -> Vec<MatrixRow> {
     trace
         .iter()
         .map(|e| {
-            let values = stated_values(spec, e, &by_row);
+            let values = stated_values(&written, e, &by_row);
             let below = format!("{}.", e.requirement);
-            let has_text = spec.clauses.values().any(|n| {
-                (n.clause.id == e.requirement || n.clause.id.starts_with(&below))
-                    && n.remarks.as_deref().is_some_and(|r| !r.trim().is_empty())
-            });
+            // The clause and those below it are one run of the ordered clause map.
+            let has_text = spec
+                .clauses
+                .range(e.requirement.clone()..)
+                .take_while(|(id, _)| **id == e.requirement || id.starts_with(&below))
+                .any(|(_, n)| n.remarks.as_deref().is_some_and(|r| !r.trim().is_empty()));
             let status = match e.status {
                 Status::NotApplicable => MatrixStatus::NotApplicable,
                 Status::WriterAdded => MatrixStatus::WriterAdded,
@@ -144,6 +152,7 @@ fn states_nothing(spec: &Spec, requirement: &str) -> bool {
 /// Builds the matrix document.
 pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Document {
     let spec = stated.spec();
+    let writer_tests: BTreeSet<&str> = spec.additions.tests.iter().map(|t| t.id.as_str()).collect();
     let table = Table {
         header: [
             "Requirement",
@@ -168,7 +177,10 @@ pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Documen
                     vec![Inline::text(r.title.clone())],
                     join(r.stated.iter().map(|s| Inline::Value(s.clone())), "; "),
                     vec![Inline::text(r.verification)],
-                    join(r.tests.iter().map(|t| Inline::Ref(test_ref(spec, t))), ", "),
+                    join(
+                        r.tests.iter().map(|t| Inline::Ref(test_ref(&writer_tests, t))),
+                        ", ",
+                    ),
                     specification::refs(&r.procedures),
                     vec![Inline::text(
                         r.classes
@@ -220,8 +232,8 @@ pub fn status_text(r: &MatrixRow) -> String {
 }
 
 /// A test's link: a 6.6 method's row in the specification, a writer-added test in the procedure.
-fn test_ref(spec: &Spec, id: &str) -> model::Ref {
-    if spec.additions.tests.iter().any(|t| t.id == id) {
+fn test_ref(writer_tests: &BTreeSet<&str>, id: &str) -> model::Ref {
+    if writer_tests.contains(id) {
         model::Ref {
             document: Kind::TestProcedure,
             anchor: model::anchor(id),
@@ -245,14 +257,16 @@ fn join(items: impl Iterator<Item = Inline>, sep: &str) -> Vec<Inline> {
 
 /// The values of a requirement's own blanks and of its subclauses that have no matrix row of their
 /// own; a writer-added requirement states its text.
-fn stated_values(spec: &Spec, e: &TraceEntry, by_row: &BTreeMap<&str, Vec<String>>) -> Vec<String> {
+fn stated_values(
+    written: &BTreeMap<&str, &str>,
+    e: &TraceEntry,
+    by_row: &BTreeMap<&str, Vec<String>>,
+) -> Vec<String> {
     if e.status == Status::WriterAdded {
-        return spec
-            .additions
-            .requirements
-            .iter()
-            .filter(|r| r.id == e.requirement)
-            .map(|r| r.statement.clone())
+        return written
+            .get(e.requirement.as_str())
+            .map(|statement| (*statement).to_owned())
+            .into_iter()
             .collect();
     }
     if e.status == Status::NotApplicable {

@@ -157,16 +157,22 @@ fn clause(kind: Kind, c: &Clause, level: usize, used: &mut BTreeSet<String>, out
     } else {
         "clause not-applicable"
     };
-    let id = if used.insert(c.anchor.clone()) {
-        format!(" id=\"{}\"", escape(&c.anchor))
-    } else {
-        String::new()
-    };
+    out.push_str("<section class=\"");
+    out.push_str(class);
+    out.push('"');
+    if used.insert(c.anchor.clone()) {
+        out.push_str(" id=\"");
+        push_escaped(out, &c.anchor, false);
+        out.push('"');
+    }
     let h = level.min(6);
-    out.push_str(&format!(
-        "<section class=\"{class}\"{id}>\n<h{h}>{}</h{h}>\n",
-        escape(&heading(c))
-    ));
+    out.push_str(&format!(">\n<h{h}>"));
+    if !c.number.is_empty() {
+        push_escaped(out, &c.number, false);
+        out.push(' ');
+    }
+    push_escaped(out, &c.title, false);
+    out.push_str(&format!("</h{h}>\n"));
     for b in &c.blocks {
         block(kind, b, used, out);
     }
@@ -233,13 +239,17 @@ fn block(kind: Kind, b: &Block, used: &mut BTreeSet<String>, out: &mut String) {
 fn table(kind: Kind, t: &Table, used: &mut BTreeSet<String>, out: &mut String) {
     out.push_str("<table>\n<thead><tr>");
     for h in &t.header {
-        out.push_str(&format!("<th>{}</th>", escape(h)));
+        out.push_str("<th>");
+        push_escaped(out, h, false);
+        out.push_str("</th>");
     }
     out.push_str("</tr></thead>\n<tbody>\n");
     for r in &t.rows {
         match &r.anchor {
             Some(a) if used.insert(a.clone()) => {
-                out.push_str(&format!("<tr id=\"{}\">", escape(a)));
+                out.push_str("<tr id=\"");
+                push_escaped(out, a, false);
+                out.push_str("\">");
             }
             _ => out.push_str("<tr>"),
         }
@@ -256,28 +266,33 @@ fn table(kind: Kind, t: &Table, used: &mut BTreeSet<String>, out: &mut String) {
 fn inline(kind: Kind, inlines: &[Inline], out: &mut String) {
     for i in inlines {
         match i {
-            Inline::Text(t) => out.push_str(&escape(t).replace('\n', "<br>\n")),
+            Inline::Text(t) => push_escaped(out, t, true),
             Inline::Value(t) => {
-                out.push_str(&format!("<span class=\"value\">{}</span>", escape(t)))
+                out.push_str("<span class=\"value\">");
+                push_escaped(out, t, false);
+                out.push_str("</span>");
             }
-            Inline::Written(t) => out.push_str(&format!(
-                "<span class=\"value written\">{}</span>",
-                escape(t).replace('\n', "<br>\n")
-            )),
+            Inline::Written(t) => {
+                out.push_str("<span class=\"value written\">");
+                push_escaped(out, t, true);
+                out.push_str("</span>");
+            }
             Inline::Placeholder(t) => {
-                out.push_str(&format!("<mark class=\"placeholder\">{}</mark>", escape(t)))
+                out.push_str("<mark class=\"placeholder\">");
+                push_escaped(out, t, false);
+                out.push_str("</mark>");
             }
             Inline::Ref(r) => {
-                let file = if r.document == kind {
-                    String::new()
-                } else {
-                    format!("{}.html", r.document.stem())
-                };
-                out.push_str(&format!(
-                    "<a href=\"{file}#{}\">{}</a>",
-                    escape(&r.anchor),
-                    escape(&r.text)
-                ));
+                out.push_str("<a href=\"");
+                if r.document != kind {
+                    out.push_str(r.document.stem());
+                    out.push_str(".html");
+                }
+                out.push('#');
+                push_escaped(out, &r.anchor, false);
+                out.push_str("\">");
+                push_escaped(out, &r.text, false);
+                out.push_str("</a>");
             }
             Inline::Emphasis(v) => {
                 out.push_str("<em>");
@@ -289,25 +304,41 @@ fn inline(kind: Kind, inlines: &[Inline], out: &mut String) {
                 inline(kind, v, out);
                 out.push_str("</strong>");
             }
-            Inline::Code(t) => out.push_str(&format!("<code>{}</code>", escape(t))),
+            Inline::Code(t) => {
+                out.push_str("<code>");
+                push_escaped(out, t, false);
+                out.push_str("</code>");
+            }
         }
     }
 }
 
 /// HTML-escapes text for element content and attribute values.
 pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
+    let mut out = String::with_capacity(s.len() + 8);
+    push_escaped(&mut out, s, false);
     out
+}
+
+/// Appends `s` HTML-escaped; with `breaks`, every line break also gets a `<br>`. The characters
+/// replaced are ASCII, so the runs between them are copied whole.
+fn push_escaped(out: &mut String, s: &str, breaks: bool) {
+    let mut start = 0;
+    for (i, b) in s.bytes().enumerate() {
+        let with = match b {
+            b'&' => "&amp;",
+            b'<' => "&lt;",
+            b'>' => "&gt;",
+            b'"' => "&quot;",
+            b'\'' => "&#39;",
+            b'\n' if breaks => "<br>\n",
+            _ => continue,
+        };
+        out.push_str(&s[start..i]);
+        out.push_str(with);
+        start = i + 1;
+    }
+    out.push_str(&s[start..]);
 }
 
 #[cfg(test)]

@@ -74,31 +74,33 @@ fn clause(c: &Clause, level: usize, out: &mut String) {
 fn block(b: &Block, indent: &str, out: &mut String) {
     match b {
         Block::Paragraph { inlines } => {
-            let text = paragraph(inlines);
-            let lines: Vec<&str> = text.split('\n').collect();
-            for (i, line) in lines.iter().enumerate() {
-                out.push_str(indent);
-                out.push_str(line);
-                if i + 1 < lines.len() {
+            // Each line's start escaped; a line break kept as a hard break.
+            for (i, line) in inline_text(inlines).split('\n').enumerate() {
+                if i > 0 {
                     out.push_str("\\\n");
                 }
+                out.push_str(indent);
+                push_guarded(out, line);
             }
             out.push_str("\n\n");
         }
         Block::List { ordered, items } => {
+            let mut text = String::new();
             for (n, item) in items.iter().enumerate() {
                 let marker = if *ordered {
                     format!("{}. ", n + 1)
                 } else {
                     "- ".to_owned()
                 };
-                let inner = format!("{indent}{}", " ".repeat(marker.len()));
-                let mut text = String::new();
+                let inner = format!("{indent}{:w$}", "", w = marker.len());
+                text.clear();
                 for b in item {
                     block(b, &inner, &mut text);
                 }
-                let text = text.trim_start().trim_end_matches('\n');
-                out.push_str(&format!("{indent}{marker}{text}\n"));
+                out.push_str(indent);
+                out.push_str(&marker);
+                out.push_str(text.trim_start().trim_end_matches('\n'));
+                out.push('\n');
             }
             out.push('\n');
         }
@@ -124,7 +126,9 @@ fn table(t: &Table, indent: &str, out: &mut String) {
     out.push_str(indent);
     out.push('|');
     for h in &t.header {
-        out.push_str(&format!(" {} |", cell(h)));
+        out.push(' ');
+        push_escaped(out, h, ' ');
+        out.push_str(" |");
     }
     out.push('\n');
     out.push_str(indent);
@@ -137,32 +141,47 @@ fn table(t: &Table, indent: &str, out: &mut String) {
         out.push_str(indent);
         out.push('|');
         for c in &r.cells {
-            let text = inline_text(c).replace('\n', " ");
-            out.push_str(&format!(" {} |", text.trim()));
+            let text = inline_text(c);
+            out.push(' ');
+            for (i, part) in text.trim().split('\n').enumerate() {
+                if i > 0 {
+                    out.push(' ');
+                }
+                out.push_str(part);
+            }
+            out.push_str(" |");
         }
         out.push('\n');
     }
     out.push('\n');
 }
 
-/// A paragraph's text with each line's start escaped.
-fn paragraph(inlines: &[Inline]) -> String {
-    inline_text(inlines)
-        .split('\n')
-        .map(guard_line_start)
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
 fn inline_text(inlines: &[Inline]) -> String {
     let mut out = String::new();
+    push_inlines(&mut out, inlines);
+    out
+}
+
+fn push_inlines(out: &mut String, inlines: &[Inline]) {
     for i in inlines {
         match i {
-            Inline::Text(t) | Inline::Value(t) | Inline::Written(t) => out.push_str(&escape(t)),
-            Inline::Placeholder(t) => out.push_str(&format!("**{}**", escape(t))),
-            Inline::Ref(r) => out.push_str(&escape(&r.text)),
-            Inline::Emphasis(v) => out.push_str(&format!("*{}*", inline_text(v))),
-            Inline::Strong(v) => out.push_str(&format!("**{}**", inline_text(v))),
+            Inline::Text(t) | Inline::Value(t) | Inline::Written(t) => push_escaped(out, t, '\n'),
+            Inline::Placeholder(t) => {
+                out.push_str("**");
+                push_escaped(out, t, '\n');
+                out.push_str("**");
+            }
+            Inline::Ref(r) => push_escaped(out, &r.text, '\n'),
+            Inline::Emphasis(v) => {
+                out.push('*');
+                push_inlines(out, v);
+                out.push('*');
+            }
+            Inline::Strong(v) => {
+                out.push_str("**");
+                push_inlines(out, v);
+                out.push_str("**");
+            }
             Inline::Code(t) => {
                 let fence = if t.contains('`') { "``" } else { "`" };
                 let pad = if t.starts_with('`') || t.ends_with('`') {
@@ -174,27 +193,42 @@ fn inline_text(inlines: &[Inline]) -> String {
             }
         }
     }
-    out
 }
 
 /// A table cell: escaped, line breaks as spaces.
 fn cell(s: &str) -> String {
-    escape(s).replace('\n', " ")
+    let mut out = String::with_capacity(s.len() + 4);
+    push_escaped(&mut out, s, ' ');
+    out
 }
 
 /// Backslash-escapes the characters that form inline markup or table cells.
 fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        if matches!(
-            c,
-            '\\' | '`' | '*' | '_' | '[' | ']' | '<' | '>' | '|' | '~' | '&' | '!'
-        ) {
-            out.push('\\');
-        }
-        out.push(c);
-    }
+    let mut out = String::with_capacity(s.len() + 4);
+    push_escaped(&mut out, s, '\n');
     out
+}
+
+/// Appends `s` backslash-escaped, each line break written as `newline`. The escaped characters
+/// are ASCII, so the runs between them are copied whole.
+fn push_escaped(out: &mut String, s: &str, newline: char) {
+    let mut start = 0;
+    for (i, b) in s.bytes().enumerate() {
+        match b {
+            b'\\' | b'`' | b'*' | b'_' | b'[' | b']' | b'<' | b'>' | b'|' | b'~' | b'&' | b'!' => {
+                out.push_str(&s[start..i]);
+                out.push('\\');
+                start = i;
+            }
+            b'\n' if newline != '\n' => {
+                out.push_str(&s[start..i]);
+                out.push(newline);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    out.push_str(&s[start..]);
 }
 
 /// Escapes a text printed on a line of its own after a marker (a heading, a marking).
@@ -204,7 +238,7 @@ fn escape_line(s: &str) -> String {
 
 /// Escapes what would start a block at the beginning of a line: "#", "-", "+" or "1." / "1)"
 /// followed by a space (or ending the line), and a line of "=" or "-" alone.
-fn guard_line_start(line: &str) -> String {
+fn push_guarded(out: &mut String, line: &str) {
     let trimmed = line.trim_start();
     let lead = &line[..line.len() - trimmed.len()];
     let marker_end = |rest: &str| rest.is_empty() || rest.starts_with([' ', '\t']);
@@ -216,18 +250,31 @@ fn guard_line_start(line: &str) -> String {
         || (hashes > 0 && marker_end(&trimmed[hashes..]))
         || (trimmed.starts_with(['-', '+']) && marker_end(&trimmed[1..]))
     {
-        return format!("{lead}\\{trimmed}");
+        out.push_str(lead);
+        out.push('\\');
+        out.push_str(trimmed);
+        return;
     }
     if digits > 0 && trimmed[digits..].starts_with(['.', ')']) && marker_end(&trimmed[digits + 1..])
     {
-        return format!("{lead}{}\\{}", &trimmed[..digits], &trimmed[digits..]);
+        out.push_str(lead);
+        out.push_str(&trimmed[..digits]);
+        out.push('\\');
+        out.push_str(&trimmed[digits..]);
+        return;
     }
-    line.to_owned()
+    out.push_str(line);
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn guard_line_start(line: &str) -> String {
+        let mut out = String::new();
+        push_guarded(&mut out, line);
+        out
+    }
 
     #[test]
     fn line_starts_and_markup_are_escaped() {

@@ -247,17 +247,16 @@ impl Block {
 /// "clause-5-3-3-1-2-a"); a writer-added id keeps its own characters where they are safe in a URL
 /// fragment.
 pub fn anchor(id: &str) -> String {
-    let body: String = id
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
-                c.to_ascii_lowercase()
-            } else {
-                '-'
-            }
-        })
-        .collect();
-    format!("clause-{body}")
+    let mut out = String::with_capacity(id.len() + 7);
+    out.push_str("clause-");
+    out.extend(id.chars().map(|c| {
+        if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+            c.to_ascii_lowercase()
+        } else {
+            '-'
+        }
+    }));
+    out
 }
 
 /// The clause number as printed: a lettered item's letter follows its clause ("5.3.3.1.2 a)").

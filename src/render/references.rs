@@ -94,14 +94,17 @@ pub fn standing(spec: &Spec, t: &ReferenceTo) -> Standing {
         .and_then(|c| c.path.clone())
         .unwrap_or_default();
     let prefix = format!("{node}.");
+    let within = format!("{}.", t.clause);
+    let key_is = |rel: &str, k: &str| {
+        rel.strip_prefix(k)
+            .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+    };
     let filled = spec.values.iter().any(|f| {
-        (f.clause.id == t.clause || f.clause.id.starts_with(&format!("{}.", t.clause)))
+        (f.clause.id == t.clause || f.clause.id.starts_with(&within))
             && (t.keys.is_empty()
-                || f.path.strip_prefix(&prefix).is_some_and(|rel| {
-                    t.keys
-                        .iter()
-                        .any(|k| rel == k || rel.starts_with(&format!("{k}.")))
-                }))
+                || f.path
+                    .strip_prefix(&prefix)
+                    .is_some_and(|rel| t.keys.iter().any(|k| key_is(rel, k))))
     });
     let node_only = t.keys.is_empty()
         && spec

@@ -3,6 +3,7 @@
 //! parameters inside the clauses they serve, and the requirements the writer added.
 
 use std::collections::BTreeMap;
+use std::sync::OnceLock;
 
 use super::model::{self, Block, Document, Inline, Kind, Row, Table};
 use super::sections::{self, Stated};
@@ -270,10 +271,20 @@ fn coefficients(spec: &Spec) -> Vec<(String, String, String)> {
 pub fn project_parameters(stated: &Stated<'_>, clause: &str) -> Vec<Block> {
     let spec = stated.spec();
     let output = spec.text_at("gyro.output").unwrap_or_default();
-    catalog()
-        .clauses
-        .iter()
-        .filter(|c| c.part == Part::Project && serves(&c.id) == Some(clause))
+    static BY_SERVED: OnceLock<BTreeMap<&'static str, Vec<&'static Clause>>> = OnceLock::new();
+    let by_served = BY_SERVED.get_or_init(|| {
+        let mut m: BTreeMap<&'static str, Vec<&'static Clause>> = BTreeMap::new();
+        for c in catalog().clauses.iter().filter(|c| c.part == Part::Project) {
+            if let Some(served) = serves(&c.id) {
+                m.entry(served).or_default().push(c);
+            }
+        }
+        m
+    });
+    by_served
+        .get(clause)
+        .into_iter()
+        .flatten()
         .filter(|c| applies_to_output(&c.id, output))
         .flat_map(|c| {
             stated.filled(&c.id).iter().map(move |f| {

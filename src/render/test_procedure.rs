@@ -101,14 +101,18 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
 /// The tests the writer added, each with its procedure and the requirements it verifies.
 fn writer_tests(stated: &Stated<'_>, tests: &[TestRow]) -> model::Clause {
     let spec = stated.spec();
+    let rows: BTreeMap<&str, &TestRow> = tests
+        .iter()
+        .filter(|r| r.procedure.is_none())
+        .map(|r| (r.id.as_str(), r))
+        .collect();
     let children = spec
         .additions
         .tests
         .iter()
         .map(|t| {
-            let verifies = tests
-                .iter()
-                .find(|r| r.id == t.id && r.procedure.is_none())
+            let verifies = rows
+                .get(t.id.as_str())
                 .map(|r| r.verifies.clone())
                 .unwrap_or_default();
             let mut blocks = vec![Block::Writer {
