@@ -178,7 +178,9 @@ pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Documen
                     join(r.stated.iter().map(|s| Inline::Value(s.clone())), "; "),
                     vec![Inline::text(r.verification)],
                     join(
-                        r.tests.iter().map(|t| Inline::Ref(test_ref(&writer_tests, t))),
+                        r.tests
+                            .iter()
+                            .map(|t| Inline::Ref(test_ref(&writer_tests, t))),
                         ", ",
                     ),
                     specification::refs(&r.procedures),

@@ -18,17 +18,22 @@ use super::{
 /// Keys the specification loader handles on every clause node; no blank may use them.
 pub const RESERVED_KEYS: [&str; 5] = ["applicable", "reason", "classes", "verifies", "remarks"];
 
-/// The data files, in the order their clauses appear in the catalog.
-const CLAUSE_FILES: [(&str, &str); 3] = [
-    ("part1.yaml", include_str!("data/part1.yaml")),
-    ("part2.yaml", include_str!("data/part2.yaml")),
-    ("project.yaml", include_str!("data/project.yaml")),
-];
-const ANNEX_C: (&str, &str) = ("annex_c.yaml", include_str!("data/annex_c.yaml"));
-const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
-const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
-const TRACE: (&str, &str) = ("trace.yaml", include_str!("data/trace.yaml"));
-const REFERENCES: (&str, &str) = ("references.yaml", include_str!("data/references.yaml"));
+/// The data files as build.rs wrote them in JSON (from `data/*.yaml`), in the order their clauses
+/// appear in the catalog.
+macro_rules! data {
+    ($name:literal) => {
+        (
+            concat!($name, ".yaml"),
+            include_str!(concat!(env!("OUT_DIR"), "/", $name, ".json")),
+        )
+    };
+}
+const CLAUSE_FILES: [(&str, &str); 3] = [data!("part1"), data!("part2"), data!("project")];
+const ANNEX_C: (&str, &str) = data!("annex_c");
+const LISTS: (&str, &str) = data!("lists");
+const NOTES: (&str, &str) = data!("notes");
+const TRACE: (&str, &str) = data!("trace");
+const REFERENCES: (&str, &str) = data!("references");
 
 /// A defect of the catalog data.
 #[derive(Debug, Clone, PartialEq)]
@@ -245,11 +250,18 @@ struct NotesFile {
     notes: Vec<Note>,
 }
 
+/// Reads one data file: the embedded data is JSON (build.rs wrote it from the YAML), data given
+/// by a test is YAML; both go into the same types and through the same checks.
 fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, DataError> {
-    serde_saphyr::from_str(text).map_err(|e| DataError::Parse {
+    let error = |message: String| DataError::Parse {
         file: file.to_string(),
-        message: e.to_string(),
-    })
+        message,
+    };
+    if text.starts_with('{') {
+        serde_json::from_str(text).map_err(|e| error(e.to_string()))
+    } else {
+        serde_saphyr::from_str(text).map_err(|e| error(e.to_string()))
+    }
 }
 
 /// Parses and checks the embedded data.
