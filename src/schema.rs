@@ -194,6 +194,14 @@ fn reserved(props: &mut Map<String, Value>, clause: &Clause) {
             "verifies".into(),
             json!({"type": "array", "items": {"type": "string"}, "description": "requirements verified beyond those Annex C maps to this test"}),
         );
+        props.insert(
+            "procedure".into(),
+            json!({"type": "string", "description": "the writer's own procedure for this test, printed in the test procedure beside the standard one"}),
+        );
+        props.insert(
+            "replaces_standard".into(),
+            json!({"type": "boolean", "description": "true when `procedure` replaces the standard procedure instead of being printed beside it (needs `procedure`)"}),
+        );
     }
 }
 

@@ -1,9 +1,11 @@
 //! The 8.3 model equation as an equation: each output form with the inertial input I, the drift
 //! rate D and the scale factor error εK it is written in, as MathML for HTML and a linear form for
-//! Markdown. The symbols are the standard's (8.3); the layout is this module's.
+//! Markdown. The symbols are the standard's (8.3); the layout is this module's. Also the equations
+//! of the clause-12 results reductions (12.9.4.1, 12.11.4.1.2, 12.12.4.1).
 
 use super::model::Equation;
 use crate::standard::ModelForm;
+use crate::standard::procedures::ResultsEquation;
 
 /// A small expression tree for the equations of 8.3.
 enum M {
@@ -19,9 +21,15 @@ enum M {
     Sup(Box<M>, &'static str),
     /// A function applied by juxtaposition ("sin ΘY").
     Row(Vec<M>),
+    /// A fraction: numerator over denominator.
+    Frac(Box<M>, Box<M>),
+    /// A square root.
+    Sqrt(Box<M>),
+    /// An operator with limits below and above (a sum from k = 1 to M − 2n).
+    UnderOver(&'static str, Box<M>, Box<M>),
 }
 
-use M::{Id, Num, Op, Row, Sub, Sup};
+use M::{Frac, Id, Num, Op, Row, Sqrt, Sub, Sup, UnderOver};
 
 fn sub(base: &'static str, s: &'static str) -> M {
     Sub(Box::new(Id(base)), s)
@@ -56,6 +64,32 @@ impl M {
                 }
                 out.push_str("</mrow>");
             }
+            Frac(n, d) => {
+                out.push_str("<mfrac>");
+                n.mathml(out);
+                d.mathml(out);
+                out.push_str("</mfrac>");
+            }
+            Sqrt(x) => {
+                out.push_str("<msqrt>");
+                x.mathml(out);
+                out.push_str("</msqrt>");
+            }
+            UnderOver(op, under, over) => {
+                out.push_str(&format!("<munderover><mo>{op}</mo>"));
+                under.mathml(out);
+                over.mathml(out);
+                out.push_str("</munderover>");
+            }
+        }
+    }
+
+    /// One symbol (with its index or power): needs no brackets in a linear fraction.
+    fn simple(&self) -> bool {
+        match self {
+            Id(_) | Num(_) => true,
+            Sub(base, _) | Sup(base, _) => matches!(**base, Id(_) | Num(_)),
+            _ => false,
         }
     }
 
@@ -80,6 +114,212 @@ impl M {
                     i.text(out);
                 }
             }
+            Frac(n, d) => {
+                for (i, part) in [n, d].into_iter().enumerate() {
+                    if i == 1 {
+                        out.push('/');
+                    }
+                    if part.simple() {
+                        part.text(out);
+                    } else {
+                        out.push('(');
+                        part.text(out);
+                        out.push(')');
+                    }
+                }
+            }
+            Sqrt(x) => {
+                out.push_str("√(");
+                x.text(out);
+                out.push(')');
+            }
+            UnderOver(op, under, over) => {
+                out.push_str(op);
+                out.push('[');
+                under.text(out);
+                out.push_str(" … ");
+                over.text(out);
+                out.push_str("] ");
+            }
+        }
+    }
+}
+
+/// An expression tree as an [`Equation`].
+fn equation(items: Vec<M>) -> Equation {
+    let row = Row(items);
+    let mut mathml = String::new();
+    row.mathml(&mut mathml);
+    let mut text = String::new();
+    row.text(&mut text);
+    Equation {
+        text: text.replace('\u{2061}', " "),
+        mathml,
+    }
+}
+
+fn b(m: M) -> Box<M> {
+    Box::new(m)
+}
+
+fn sq(m: M) -> M {
+    Sup(b(m), "2")
+}
+
+/// The equations of a results reduction: 12.9.4.1 the least-squares scale factor (slope,
+/// intercept and the residuals 12.9.4.2.1 judges), 12.11.4.1.2 the Allan variance and the fit of
+/// the random drift coefficients, 12.12.4.1 the misalignment from the two rate signs.
+pub fn results(which: ResultsEquation) -> Vec<Equation> {
+    let sum = || Op("∑");
+    let om = || sub("Ω", "i");
+    let o = || sub("O", "i");
+    match which {
+        ResultsEquation::LeastSquares => {
+            let slope = vec![
+                Id("S"),
+                Op("="),
+                Frac(
+                    b(Row(vec![
+                        Id("n"),
+                        Op(TIMES),
+                        sum(),
+                        om(),
+                        Op(TIMES),
+                        o(),
+                        Op("−"),
+                        sum(),
+                        om(),
+                        Op(TIMES),
+                        sum(),
+                        o(),
+                    ])),
+                    b(Row(vec![
+                        Id("n"),
+                        Op(TIMES),
+                        sum(),
+                        sq(om()),
+                        Op("−"),
+                        sq(Row(vec![Op("("), sum(), om(), Op(")")])),
+                    ])),
+                ),
+            ];
+            let intercept = vec![
+                Id("b"),
+                Op("="),
+                Frac(
+                    b(Row(vec![
+                        sum(),
+                        o(),
+                        Op("−"),
+                        Id("S"),
+                        Op(TIMES),
+                        sum(),
+                        om(),
+                    ])),
+                    b(Id("n")),
+                ),
+            ];
+            let residual = vec![
+                sub("ε", "i"),
+                Op("="),
+                o(),
+                Op("−"),
+                Id("S"),
+                Op(TIMES),
+                om(),
+                Op("−"),
+                Id("b"),
+            ];
+            vec![equation(slope), equation(intercept), equation(residual)]
+        }
+        ResultsEquation::AllanVariance => {
+            let theta = |s: &'static str| sub("θ", s);
+            let avar = || Row(vec![sq(Id("σ")), Op("("), Id("τ"), Op(")")]);
+            let estimate = vec![
+                avar(),
+                Op("="),
+                Frac(
+                    b(Num("1")),
+                    b(Row(vec![
+                        Num("2"),
+                        Op(TIMES),
+                        sq(Id("τ")),
+                        Op(TIMES),
+                        Op("("),
+                        Id("M"),
+                        Op("−"),
+                        Num("2"),
+                        Id("n"),
+                        Op(")"),
+                    ])),
+                ),
+                Op(TIMES),
+                UnderOver(
+                    "∑",
+                    b(Row(vec![Id("k"), Op("="), Num("1")])),
+                    b(Row(vec![Id("M"), Op("−"), Num("2"), Id("n")])),
+                ),
+                sq(Row(vec![
+                    Op("("),
+                    theta("k+2n"),
+                    Op("−"),
+                    Num("2"),
+                    theta("k+n"),
+                    Op("+"),
+                    theta("k"),
+                    Op(")"),
+                ])),
+            ];
+            let cluster = vec![Id("τ"), Op("="), Id("n"), Op(TIMES), sub("T", "0")];
+            let fit = vec![
+                avar(),
+                Op("="),
+                Frac(
+                    b(Row(vec![sq(Id("R")), Op(TIMES), sq(Id("τ"))])),
+                    b(Num("2")),
+                ),
+                Op("+"),
+                Frac(b(Row(vec![sq(Id("K")), Op(TIMES), Id("τ")])), b(Num("3"))),
+                Op("+"),
+                sq(Id("B")),
+                Op(TIMES),
+                Frac(
+                    b(Row(vec![
+                        Num("2"),
+                        Op(TIMES),
+                        Id("ln"),
+                        Op("\u{2061}"),
+                        Num("2"),
+                    ])),
+                    b(Id("π")),
+                ),
+                Op("+"),
+                Frac(b(sq(Id("N"))), b(Id("τ"))),
+                Op("+"),
+                Frac(
+                    b(Row(vec![Num("3"), Op(TIMES), sq(Id("Q"))])),
+                    b(sq(Id("τ"))),
+                ),
+            ];
+            vec![equation(estimate), equation(cluster), equation(fit)]
+        }
+        ResultsEquation::Misalignment => {
+            let delta = vec![
+                sub("δ", "1,2"),
+                Op("="),
+                Frac(
+                    b(Row(vec![sub("Ω", "pos"), Op("−"), sub("Ω", "neg")])),
+                    b(Row(vec![Num("2"), Op(TIMES), Id("S"), Op(TIMES), Id("θ̇")])),
+                ),
+            ];
+            let alpha = vec![
+                Id("α"),
+                Op("="),
+                Sup(b(Id("sin")), "−1"),
+                Op("\u{2061}"),
+                Sqrt(b(Row(vec![sq(sub("δ", "1")), Op("+"), sq(sub("δ", "2"))]))),
+            ];
+            vec![equation(delta), equation(alpha)]
         }
     }
 }

@@ -19,6 +19,7 @@ pub mod model;
 mod references;
 mod sections;
 mod specification;
+mod steps;
 mod templates;
 mod test_procedure;
 mod typeset;

@@ -133,8 +133,25 @@ fn decisive(resolved: &[Resolved]) -> (Standing, Vec<Inline>) {
     )
 }
 
+/// The targets of a reference as they stand in a procedure step: the clauses that decide it, and
+/// after them, where the document does not state them, that it does not.
+pub fn targets(resolved: &[Resolved]) -> Vec<Inline> {
+    if resolved.is_empty() {
+        return vec![Inline::text("no clause of this specification")];
+    }
+    let (standing, mut refs) = decisive(resolved);
+    match standing {
+        Standing::Stated => {}
+        Standing::NotApplicable => refs.push(Inline::text(" (not applicable)")),
+        Standing::NotStated => {
+            refs.push(Inline::text(" (which this specification does not state)"))
+        }
+    }
+    refs
+}
+
 /// Items joined as "a", "a and b", "a, b and c".
-fn list(items: impl Iterator<Item = Inline>) -> Vec<Inline> {
+pub fn list(items: impl Iterator<Item = Inline>) -> Vec<Inline> {
     let items: Vec<Inline> = items.collect();
     let mut out = Vec::new();
     let n = items.len();

@@ -221,6 +221,9 @@ fn content(stated: &Stated<'_>, c: &Clause) -> Vec<Block> {
                 blocks.extend(sentences.into_iter().map(Block::paragraph));
             }
         }
+        None if c.part == Part::II && super::steps::has_text(&c.id) => {
+            blocks.extend(super::steps::blocks(stated, c).unwrap_or_default());
+        }
         None => {
             let items = values(stated, c);
             if !items.is_empty() {
@@ -300,6 +303,10 @@ fn reference_sentences(stated: &Stated<'_>, c: &Clause) -> Vec<Block> {
         let Some(reference) = &b.refers else {
             continue;
         };
+        // A procedure clause names its setup references in its steps.
+        if !judged(b) && super::steps::has_text(&c.id) {
+            continue;
+        }
         let serving = super::test_procedure::serving_test(c, b);
         if serving.is_some_and(|t| !spec.includes(&t.id)) {
             continue;

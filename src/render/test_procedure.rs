@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 use super::model::{self, Block, Document, Inline, Kind};
 use super::sections::{self, Stated};
 use super::specification::{self, TestRow};
-use super::{control, writer_text};
+use super::{control, steps, writer_text};
 use crate::standard::{Blank, Clause, Part, catalog, parent_id};
 
 /// The 6.6 test methods that a clause-12 clause serves: those of the nearest clause (itself or an
@@ -94,6 +94,7 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
         ));
         out.push(specification::tests_table(tests, false));
     }
+    out.extend(steps::writer_procedures(stated, &c.id));
     out.extend(specification::project_parameters(stated, &c.id));
     out
 }

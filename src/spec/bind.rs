@@ -4,7 +4,9 @@ use std::collections::BTreeMap;
 
 use super::additions;
 use super::fill;
-use super::layout::{ADDITIONAL_KEY, GROUP_KEYS, LayoutNode, RESERVED_KEYS, Slot, layout};
+use super::layout::{
+    ADDITIONAL_KEY, GROUP_KEYS, LayoutNode, RESERVED_KEYS, Slot, TEST_KEYS, layout,
+};
 use super::node::{Key, Node, Value};
 use super::{ClauseNode, EmptyBlank, Filled, Spec};
 use crate::diagnostic::{Diagnostic, Location};
@@ -95,6 +97,7 @@ impl Binder {
             }
             seen.push(name);
             if (clause.is_some() && RESERVED_KEYS.contains(&name))
+                || (clause.is_some_and(is_test) && TEST_KEYS.contains(&name))
                 || (group && GROUP_KEYS.contains(&name))
             {
                 continue;
@@ -128,6 +131,9 @@ impl Binder {
         let mut names: Vec<&str> = layout.children.iter().map(|(k, _)| k.as_str()).collect();
         if clause.is_some() {
             names.extend(RESERVED_KEYS);
+            if clause.is_some_and(is_test) {
+                names.extend(TEST_KEYS);
+            }
         } else if layout.is_optional_group() {
             names.extend(GROUP_KEYS);
         }
@@ -327,6 +333,8 @@ impl Binder {
         let mut remarks = None;
         let mut verifies = Vec::new();
         let mut classes_here = None;
+        let mut procedure = None;
+        let mut replaces_standard = None;
         if let Value::Map(entries) = &node.value {
             for (k, v) in entries {
                 let kpath = join(path, &k.name);
@@ -365,9 +373,49 @@ impl Binder {
                     },
                     "classes" => classes_here = Some(self.classes(clause, v, &kpath)),
                     "verifies" => verifies = self.links(clause, v, &kpath),
+                    "procedure" | "replaces_standard" if is_test(clause) => {
+                        match (k.name.as_str(), &v.value) {
+                            ("procedure", Value::String(s)) => procedure = Some(s.clone()),
+                            ("replaces_standard", Value::Bool(b)) => {
+                                replaces_standard = Some((*b, kpath.clone(), v.location));
+                            }
+                            (name, other) => self.diagnostics.push(
+                                Diagnostic::error(
+                                    "schema/wrong-type",
+                                    format!(
+                                        "`{name}` of {} must be {}, found {}",
+                                        clause.id,
+                                        if name == "procedure" {
+                                            "text"
+                                        } else {
+                                            "true or false"
+                                        },
+                                        other.kind_name()
+                                    ),
+                                )
+                                .clauses([clause.id.clone()])
+                                .at(kpath, v.location),
+                            ),
+                        }
+                    }
                     _ => {}
                 }
             }
+        }
+        if let Some((true, kpath, location)) = &replaces_standard
+            && procedure.as_deref().is_none_or(|p| p.trim().is_empty())
+        {
+            self.diagnostics.push(
+                Diagnostic::error(
+                    "schema/replaces-without-procedure",
+                    format!(
+                        "{} {} sets `replaces_standard: true` but gives no `procedure` to run instead of the standard one",
+                        clause.id, clause.title
+                    ),
+                )
+                .clauses([clause.id.clone()])
+                .at(kpath.clone(), *location),
+            );
         }
         let is_test = is_test(clause);
         if !is_test {
@@ -420,6 +468,8 @@ impl Binder {
                     Vec::new()
                 },
                 verifies,
+                procedure,
+                replaces_standard: replaces_standard.is_some_and(|(b, _, _)| b),
             });
         scope
     }

@@ -11,6 +11,10 @@ use crate::standard::{Blank, Clause, Required, catalog};
 /// Keys every clause node may carry besides its blanks.
 pub const RESERVED_KEYS: [&str; 5] = ["applicable", "reason", "classes", "verifies", "remarks"];
 
+/// Keys a test node (a 6.6 method) may carry besides the reserved ones: the writer's own procedure
+/// for the test and whether it replaces the standard one.
+pub const TEST_KEYS: [&str; 2] = ["procedure", "replaces_standard"];
+
 /// Keys a node of optional blanks (see [`LayoutNode::is_optional_group`]) may carry besides them.
 pub const GROUP_KEYS: [&str; 2] = ["applicable", "reason"];
 

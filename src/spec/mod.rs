@@ -66,6 +66,10 @@ pub struct ClauseNode {
     pub classes: Vec<(String, Location)>,
     /// Extra requirements this test verifies (`verifies:` on a standard test node).
     pub verifies: Vec<Link>,
+    /// The writer's own procedure for this test (tests only), printed beside the standard one.
+    pub procedure: Option<String>,
+    /// True when the writer's procedure replaces the standard one (`replaces_standard: true`).
+    pub replaces_standard: bool,
 }
 
 /// A filled blank.

@@ -29,6 +29,7 @@ const LISTS: (&str, &str) = ("lists.yaml", include_str!("data/lists.yaml"));
 const NOTES: (&str, &str) = ("notes.yaml", include_str!("data/notes.yaml"));
 const TRACE: (&str, &str) = ("trace.yaml", include_str!("data/trace.yaml"));
 const REFERENCES: (&str, &str) = ("references.yaml", include_str!("data/references.yaml"));
+const PROCEDURES: (&str, &str) = ("procedures.yaml", include_str!("data/procedures.yaml"));
 
 /// A defect of the catalog data.
 #[derive(Debug, Clone, PartialEq)]
@@ -254,7 +255,9 @@ fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, 
 
 /// Parses and checks the embedded data.
 pub fn embedded() -> Result<Catalog, DataError> {
-    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE, REFERENCES)
+    let mut catalog = from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE, REFERENCES)?;
+    catalog.procedures = super::procedures::parse(PROCEDURES.0, PROCEDURES.1, &catalog)?;
+    Ok(catalog)
 }
 
 /// Parses and checks catalog data given as (file name, text) pairs.
@@ -845,6 +848,7 @@ fn build(
         model_forms: lists.model_forms,
         notes,
         trace_links,
+        procedures: Default::default(),
     })
 }
 

@@ -28,6 +28,7 @@
 //!   one blank at `project.<name>` (or `gyro.mode` / `gyro.output`).
 
 mod load;
+pub mod procedures;
 
 use std::sync::OnceLock;
 
@@ -461,6 +462,9 @@ pub struct Catalog {
     pub notes: Vec<Note>,
     /// Links the trace adds to Annex C to apply those resolutions.
     pub trace_links: Vec<TraceLink>,
+    /// Clauses 11 and 12 as procedures a technician can run (`procedures.yaml`).
+    #[serde(skip)]
+    pub procedures: procedures::Procedures,
     /// Position of each clause in `clauses` by id, built once with the catalog: `clause` is called
     /// for every clause by the trace and the renderer.
     #[serde(skip)]

@@ -26,6 +26,7 @@ mod release;
 mod render;
 mod render_documents;
 mod render_refusal;
+mod render_steps;
 mod resonator_cli;
 mod resonator_envelope;
 mod resonator_hard_cases;
