@@ -876,3 +876,5 @@ project:
   table_rate_accuracy: 10 ppm
   fixture_alignment: 10 arcsec
   reliability_confidence: 90 %
+  # Transfer function test points (12.15.3) from well below to 2.5 times the 200 Hz bandwidth.
+  transfer_function_frequencies: 1 .. 500 Hz

@@ -132,7 +132,7 @@ fn entry_blocks(
     serving: Option<&Clause>,
 ) -> Vec<Block> {
     let shared = &catalog().procedures;
-    let fill = |t: &[TextPart]| fill(stated, t, serving);
+    let fill = |t: &[TextPart]| fill(stated, &c.id, t, serving);
     let mut out: Vec<Block> = entry
         .text
         .iter()
@@ -206,9 +206,11 @@ fn steps(stated: &Stated<'_>, c: &Clause, list: &[Step], serving: Option<&Clause
     let items = list
         .iter()
         .map(|s| {
-            let mut blocks = vec![Block::paragraph(fill(stated, &s.text, serving))];
-            if let Some(key) = &s.table {
-                blocks.push(table(stated, c, key, &s.record, serving));
+            let mut blocks = vec![Block::paragraph(fill(stated, &c.id, &s.text, serving))];
+            match s.table.as_deref().map(|k| (k, k.split_once(':'))) {
+                Some((_, Some((id, key)))) => blocks.extend(span_table(stated, id, key, &s.record)),
+                Some((key, None)) => blocks.push(table(stated, c, key, &s.record, serving)),
+                None => {}
             }
             blocks
         })
@@ -284,14 +286,65 @@ fn table(
     Block::Table(Table { header, rows })
 }
 
+/// The span of a range blank of clause `id` as a table of test points, one row per value of the
+/// 1-2-5 series inside it with both ends, and the `record` columns left empty; nothing when the
+/// range is not stated or does not lie above zero (the frequencies of X.12.15.frequencies).
+fn span_table(stated: &Stated<'_>, id: &str, key: &str, record: &[String]) -> Option<Block> {
+    let range = stated.filled(id).iter().find_map(|f| match &f.value {
+        crate::spec::BlankValue::Range(r) if names(&f.blank.path, key) => Some(r),
+        _ => None,
+    })?;
+    let (low, high) = (range.low.number.value, range.high.number.value);
+    if !(low > 0.0 && high > low && range.low.unit == range.high.unit) {
+        return None;
+    }
+    let unit = range.high.unit.unicode();
+    let mut points = vec![super::typeset::quantity(&range.low)];
+    let mut decade = low.log10().floor() as i32;
+    while 10f64.powi(decade) <= high {
+        for m in [1.0, 2.0, 5.0] {
+            let v = m * 10f64.powi(decade);
+            if v > low * (1.0 + 1e-9) && v < high * (1.0 - 1e-9) {
+                let digits = usize::try_from(-decade).unwrap_or(0);
+                points.push(format!("{v:.digits$} {unit}"));
+            }
+        }
+        decade += 1;
+    }
+    points.push(super::typeset::quantity(&range.high));
+    let mut header = vec!["No.".to_owned(), "Test point".to_owned()];
+    header.extend(record.iter().cloned());
+    let rows = points
+        .into_iter()
+        .enumerate()
+        .map(|(n, v)| {
+            let mut cells = vec![
+                vec![Inline::text((n + 1).to_string())],
+                vec![Inline::Value(v)],
+            ];
+            cells.extend(record.iter().map(|_| Vec::new()));
+            Row {
+                anchor: None,
+                cells,
+            }
+        })
+        .collect();
+    Some(Block::Table(Table { header, rows }))
+}
+
 /// A text with its values in place; an optional part none of whose values is stated is left out,
 /// a value that is not stated elsewhere reads "(not stated)".
-fn fill(stated: &Stated<'_>, text: &[TextPart], serving: Option<&Clause>) -> Vec<Inline> {
+fn fill(
+    stated: &Stated<'_>,
+    home: &str,
+    text: &[TextPart],
+    serving: Option<&Clause>,
+) -> Vec<Inline> {
     let mut out: Vec<Inline> = Vec::new();
     for part in text {
         match part {
             TextPart::Words(w) => words(&mut out, w),
-            TextPart::Value { clause, key } => match value(stated, clause, key, serving) {
+            TextPart::Value { clause, key } => match value(stated, home, clause, key, serving) {
                 Some(v) => out.extend(v),
                 None => out.push(Inline::text("(not stated)")),
             },
@@ -300,7 +353,9 @@ fn fill(stated: &Stated<'_>, text: &[TextPart], serving: Option<&Clause>) -> Vec
                     .iter()
                     .map(|p| match p {
                         TextPart::Words(w) => Ok(w.as_str()),
-                        TextPart::Value { clause, key } => Err(value(stated, clause, key, serving)),
+                        TextPart::Value { clause, key } => {
+                            Err(value(stated, home, clause, key, serving))
+                        }
                         TextPart::Optional(_) => Ok(""),
                     })
                     .collect();
@@ -339,9 +394,12 @@ fn words(out: &mut Vec<Inline>, w: &str) {
 }
 
 /// The value of the blanks of `clause` named `key`: typeset, every item of a list joined, a
-/// clause reference as the clause it names; None when nothing is stated.
+/// clause reference as the clause it names; None when nothing is stated. An empty blank shows its
+/// placeholder only in its own clause (`home`): a shared text such as the 11.1 conditions, printed
+/// in every setup, leaves it out instead of repeating it.
 fn value(
     stated: &Stated<'_>,
+    home: &str,
     clause: &str,
     key: &str,
     serving: Option<&Clause>,
@@ -363,7 +421,7 @@ fn value(
             items.push(Inline::value(f.blank, &f.value));
         }
     }
-    for e in stated.empty(clause) {
+    for e in stated.empty(clause).iter().filter(|_| clause == home) {
         if blanks.iter().any(|b| std::ptr::eq(*b, e.blank)) {
             items.push(Inline::Placeholder(stated.placeholder_text(e.blank, c)));
         }

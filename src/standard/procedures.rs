@@ -185,12 +185,13 @@ pub fn parse(file: &str, text: &str, catalog: &Catalog) -> Result<Procedures, Da
                         } => (text, Some(table), record),
                     };
                     if let Some(key) = &table
-                        && !clause
-                            .blanks
-                            .iter()
-                            .any(|b| list_segment(&b.path, key).is_some())
+                        && !table_exists(clause, key, catalog)
                     {
-                        return Err(bad(&id, key, "names no list of the clause".into()));
+                        return Err(bad(
+                            &id,
+                            key,
+                            "names no list of the clause and no range blank of another".into(),
+                        ));
                     }
                     Ok(Step {
                         text: parse_text(&t, &id, catalog).map_err(|r| bad(&id, &t, r))?,
@@ -214,6 +215,22 @@ pub fn parse(file: &str, text: &str, catalog: &Catalog) -> Result<Procedures, Da
         out.clauses.insert(id, entry);
     }
     Ok(out)
+}
+
+/// Whether a step's `table:` names a list of its clause, or (`id:key`) a range blank of another
+/// clause whose span the table steps through (the frequencies of X.12.15.frequencies).
+fn table_exists(clause: &Clause, key: &str, catalog: &Catalog) -> bool {
+    match key.split_once(':') {
+        Some((id, key)) => catalog.clause(id).is_some_and(|c| {
+            c.blanks
+                .iter()
+                .any(|b| names(&b.path, key) && b.kind == BlankKind::Range)
+        }),
+        None => clause
+            .blanks
+            .iter()
+            .any(|b| list_segment(&b.path, key).is_some()),
+    }
 }
 
 fn bad(id: &str, reference: &str, reason: String) -> DataError {

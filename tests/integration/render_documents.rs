@@ -294,6 +294,9 @@ fn clause_references_name_what_their_blank_asks_for() {
             text.contains(&format!(" {expected}."))
                 || text.contains(&format!(" {expected} is reached."))
                 || text.contains(&format!(" {expected} and "))
+                // A setup reference stands inside its procedure step.
+                || text.contains(&format!(" {expected},"))
+                || text.contains(&format!(" {expected} between runs."))
         };
         assert!(ok, "{clause}: expected {expected:?} in:\n{text}");
         checked += 1;

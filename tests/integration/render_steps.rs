@@ -232,6 +232,34 @@ fn the_rate_table_has_a_row_per_rate() {
     }
 }
 
+#[test]
+fn the_transfer_function_test_points_are_a_table_over_the_stated_span() {
+    // The tactical example states `project.transfer_function_frequencies: 1 .. 500 Hz`; the 1-2-5
+    // series with both ends is, by hand: 1, 2, 5, 10, 20, 50, 100, 200 and 500 Hz.
+    let dir = tempfile::tempdir().unwrap();
+    let spec = common::root().join("examples/tactical-mems-digital.yaml");
+    let md = procedure_md(&spec, dir.path());
+    let section = &clause_sections(&md)["12.15.3"];
+    let rows: Vec<&str> = section
+        .lines()
+        .map(str::trim_start)
+        .filter(|l| l.starts_with('|'))
+        .skip(2)
+        .collect();
+    let points: Vec<&str> = rows
+        .iter()
+        .map(|r| r.split('|').nth(2).unwrap_or("").trim())
+        .collect();
+    assert_eq!(
+        points,
+        [
+            "1 Hz", "2 Hz", "5 Hz", "10 Hz", "20 Hz", "50 Hz", "100 Hz", "200 Hz", "500 Hz"
+        ],
+        "{section}"
+    );
+    assert!(flat(section).contains("over 1 Hz to 500 Hz"), "{section}");
+}
+
 const NODE: &str = "    insulation_resistance:\n      classes: [acceptance]\n";
 
 fn with_writer_procedure(dir: &Path, extra: &str) -> std::path::PathBuf {

@@ -66,7 +66,7 @@ procedures:
   "12.2":
     text: ["Where the case holds preamplifiers or other sensitive parts, choose test voltages that cannot damage them."]
   "12.2.1.1":
-    text: ["Shows how well the isolated circuits are insulated from each other and from the case."]
+    text: ["Measures the resistance of the insulation between isolated circuits and between each of them and the case."]
   "12.2.1.2":
     equipment: ["Megohmmeter able to apply the dc voltage of 12.2.1.3"]
   "12.2.1.3":
@@ -94,7 +94,7 @@ procedures:
   "12.2.2.4":
     compute: ["Compare each impedance read with its stated value."]
   "12.2.3.1":
-    text: ["Shows that the insulation of each circuit withstands its rated voltage and short over-voltages such as switching surges, between isolated circuits and between the case and the circuits isolated from it."]
+    text: ["Checks that the insulation holds at the rated voltage with margin for switching transients, between isolated circuits and between the case and each circuit isolated from it."]
   "12.2.3.2":
     equipment: ["AC high-voltage source with voltmeter and leakage-current meter"]
   "12.2.3.3":
@@ -108,7 +108,7 @@ procedures:
   "12.2.3.4":
     compute: ["Take the highest leakage current read, and note any breakdown or flash-over."]
   "12.2.4.1":
-    text: ["Shows whether the gyro keeps operating properly during and after electrostatic discharges."]
+    text: ["Checks that electrostatic discharges neither upset the gyro while it runs nor damage it."]
   "12.2.4.2":
     equipment: ["ESD simulator and discharge network of the chosen test standard (IEEE Std C62.38 or IEC 61000-4-2)"]
   "12.2.4.3":
@@ -123,7 +123,7 @@ procedures:
 
   # 12.3
   "12.3.1":
-    text: ["Finds out whether the gyro case leaks."]
+    text: ["Checks the seal of the gyro case."]
   "12.3.2":
     equipment:
       - "Helium leak detector"
@@ -148,7 +148,7 @@ procedures:
       - "Put a power (or current) meter in each supply line of the gyro."
     conditions: true
     steps:
-      - "Apply power as {setup.power_clause} states it."
+      - "Apply power as stated in {setup.power_clause}."
       - "Read the power (or current) drawn from each supply once the gyro operates steadily."
     record: ["For each supply: the voltage and the power (or current) drawn."]
   "12.4.4":
@@ -178,7 +178,7 @@ procedures:
 
   # 12.6
   "12.6.1":
-    text: ["Measures the time from power-on, under stated conditions, until the gyro meets the performance of 5.3."]
+    text: ["Finds how long after power-on the gyro, started from stated conditions, takes to reach its 5.3 performance."]
   "12.6.2":
     equipment:
       - "Rate table"
@@ -197,7 +197,7 @@ procedures:
 
   # 12.7
   "12.7.1":
-    text: ["The test shows the sign of the output with respect to the IRA that {ira_clause} defines."]
+    text: ["The test shows the sign of the output with respect to the IRA defined in {ira_clause}."]
   "12.7.2":
     equipment:
       - "Rate table"
@@ -328,10 +328,10 @@ procedures:
   "12.10.3":
     steps:
       - "Install and operate the gyro as in 12.9.3."
-      - "Run the procedure of 12.9.3.1 with the input rate limits of {setup.rate_limits_clause} among the rates."
+      - "Run the procedure of 12.9.3.1 with rates that include the input rate limits of {setup.rate_limits_clause}."
     record: ["The data of 12.9.3.1 at every rate, the limits included."]
   "12.10.4":
-    compute: ["With the largest input rate of {results.maximum_rate_clause} in the data set, compute the scale factor and its linearity error as 12.9.4.1 and 12.9.4.2.1 do."]
+    compute: ["Keep the largest input rate of {results.maximum_rate_clause}, in the data set, and compute the scale factor and its linearity error from it as 12.9.4.1 and 12.9.4.2.1 do."]
 
   # 12.11
   "12.11.1":
@@ -514,8 +514,9 @@ procedures:
     setup: ["Mount the gyro on the rate table with its positive IRA along the table axis vector, the two aligned within {setup.alignment}."]
     conditions: true
     steps:
-      - "Oscillate the table at a series of frequencies[ spanning {X.12.15.frequencies:project.transfer_function_frequencies}]."
-      - "At each frequency, record the gyro output and the table output together."
+      - text: "Oscillate the table at a series of frequencies[ over {X.12.15.frequencies:project.transfer_function_frequencies}, such as the points of the table below (a 1-2-5 series with both ends)], and at each frequency record the gyro output and the table output together."
+        table: "X.12.15.frequencies:project.transfer_function_frequencies"
+        record: [Amplitude ratio, Phase lag]
       - "Find the amplitude ratio and the phase of the gyro output relative to the table output; take care where the two outputs differ in kind (angle or rate, analog or digital)."
     record: ["For each frequency: the amplitude ratio and the phase lag."]
   "12.15.4":
@@ -557,7 +558,7 @@ procedures:
 
   # 12.18
   "12.18.1.1":
-    text: ["Shows that the gyro's parameters change by less than their limits over the storage or dormancy period, and that the gyro performs as required after it."]
+    text: ["Checks how far the scale factor and bias move while the gyro sits in storage or dormant, and that it still works to its specification afterwards."]
   "12.18.1.2":
     equipment:
       - "Rate table"
@@ -573,7 +574,7 @@ procedures:
   "12.18.1.4":
     compute: ["Compute the change of the scale factor and of the bias over the period."]
   "12.18.2.1":
-    text: ["Shows that the gyro's parameters change by less than their limits over the operating life, and that the gyro performs as required throughout it."]
+    text: ["Checks how far the gyro's parameters drift over its operating life, and that it keeps working to its specification all the while."]
   "12.18.2.2":
     equipment:
       - "Rate table"
@@ -591,7 +592,7 @@ procedures:
 
   # 12.19
   "12.19.1":
-    text: ["Shows the MTBF on a representative sample of gyros."]
+    text: ["Estimates the MTBF from a representative sample of gyros."]
   "12.19.2":
     equipment:
       - "Mounting fixture holding several gyros (on a rate table, where the test runs with the operating life test)"
