@@ -18,7 +18,7 @@
 # technician writes down), `compute` (numbered reduction steps) and `equation` (least-squares,
 # allan-variance or misalignment).
 
-conditions: "Operate the gyro under the standard test conditions of 11.1[: ambient temperature {11.1.1.1.2:value}][, ambient pressure {11.1.1.1.1:value}][, relative humidity {11.1.1.1.3:range}][, magnetic field at most {11.1.1.2:limit}][; the gyro counts as at thermal equilibrium once its temperature changes by no more than {11.1.2.1:rate_limit}][; the mounting keeps the IRA aligned to the fixture within {11.1.2.2:alignment}]."
+conditions: "Keep to the standard test conditions of 11.1[: ambient temperature {11.1.1.1.2:value}][, ambient pressure {11.1.1.1.1:value}][, relative humidity {11.1.1.1.3:range}][, magnetic field at most {11.1.1.2:limit}][; the gyro counts as at thermal equilibrium once its temperature changes by no more than {11.1.2.1:rate_limit}][; the mounting keeps the IRA aligned to the fixture within {11.1.2.2:alignment}]."
 equipment_lead: "Besides the standard operating equipment of 11.2.2, this test uses the following, taken from the test equipment of 11.2.3:"
 
 procedures:
@@ -186,7 +186,7 @@ procedures:
       - "Timer"
   "12.6.3":
     setup:
-      - "Start from these conditions instead of the standard ones: {setup.starting_conditions}"
+      - "The start departs from the standard conditions below as follows: {setup.starting_conditions}"
     conditions: true
     steps:
       - "Energize the gyro with this starting sequence: {setup.starting_sequence}"
@@ -331,7 +331,7 @@ procedures:
       - "Run the procedure of 12.9.3.1 with rates that include the input rate limits of {setup.rate_limits_clause}."
     record: ["The data of 12.9.3.1 at every rate, the limits included."]
   "12.10.4":
-    compute: ["Keep the largest input rate of {results.maximum_rate_clause}, in the data set, and compute the scale factor and its linearity error from it as 12.9.4.1 and 12.9.4.2.1 do."]
+    compute: ["Compute the scale factor and its linearity error as 12.9.4.1 and 12.9.4.2.1 do, from a data set that keeps the largest input rate of {results.maximum_rate_clause}."]
 
   # 12.11
   "12.11.1":
