@@ -271,7 +271,7 @@ procedures:
       - "Mount the gyro in the fixture with its IRA parallel to the table axis within {setup.alignment}, connect it to the output measuring equipment and set the recorder to log the elapsed time with the gyro output."
     conditions: true
     steps:
-      - "First run a warm-up run, long enough to show how the scale factor settles after power-on."
+      - "Begin with a warm-up run, long enough to show how the scale factor settles after power-on."
       - "With the table at rest, record the output at one or more table positions; this zero-rate output removes the earth rate and the uncompensated drift from the data."
       - text: "Run each row of the table below in turn: the input rate in the direction shown, over the number of revolutions shown, taking the number of measurements shown, and record the output of each measurement. The output is the indicated rate for a force-rebalance gyro and the angle increment of each sample interval for a whole-angle gyro; a whole-angle gyro may also be sampled at angles other than whole revolutions, to show errors that repeat with the revolution."
         table: setup.rates
