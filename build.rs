@@ -6,7 +6,7 @@
 
 use std::{env, fs, path::Path};
 
-const FILES: [&str; 8] = [
+const FILES: [&str; 9] = [
     "part1",
     "part2",
     "project",
@@ -15,6 +15,7 @@ const FILES: [&str; 8] = [
     "notes",
     "trace",
     "references",
+    "procedures",
 ];
 
 fn main() {

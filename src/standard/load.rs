@@ -34,6 +34,7 @@ const LISTS: (&str, &str) = data!("lists");
 const NOTES: (&str, &str) = data!("notes");
 const TRACE: (&str, &str) = data!("trace");
 const REFERENCES: (&str, &str) = data!("references");
+const PROCEDURES: (&str, &str) = data!("procedures");
 
 /// A defect of the catalog data.
 #[derive(Debug, Clone, PartialEq)]
@@ -252,7 +253,9 @@ struct NotesFile {
 
 /// Reads one data file: the embedded data is JSON (build.rs wrote it from the YAML), data given
 /// by a test is YAML; both go into the same types and through the same checks.
-fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, DataError> {
+pub(super) fn parse<T: for<'de> Deserialize<'de>>(
+    (file, text): (&str, &str),
+) -> Result<T, DataError> {
     let error = |message: String| DataError::Parse {
         file: file.to_string(),
         message,
@@ -266,7 +269,9 @@ fn parse<T: for<'de> Deserialize<'de>>((file, text): (&str, &str)) -> Result<T, 
 
 /// Parses and checks the embedded data.
 pub fn embedded() -> Result<Catalog, DataError> {
-    from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE, REFERENCES)
+    let mut catalog = from_sources(&CLAUSE_FILES, ANNEX_C, LISTS, NOTES, TRACE, REFERENCES)?;
+    catalog.procedures = super::procedures::parse(PROCEDURES.0, PROCEDURES.1, &catalog)?;
+    Ok(catalog)
 }
 
 /// Parses and checks catalog data given as (file name, text) pairs.
@@ -857,6 +862,7 @@ fn build(
         model_forms: lists.model_forms,
         notes,
         trace_links,
+        procedures: Default::default(),
     })
 }
 
