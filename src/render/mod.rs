@@ -14,6 +14,7 @@ mod control;
 mod csv;
 mod equation;
 mod html;
+mod links;
 mod markdown;
 pub mod model;
 mod references;
@@ -131,11 +132,12 @@ pub fn documents(spec: &Spec, trace: &[TraceEntry], draft: bool) -> Documents {
     let stated = sections::Stated::new(spec);
     let tests = specification::included_tests(spec, trace);
     let matrix = compliance::rows(&stated, trace);
-    let documents = [
+    let mut documents = [
         specification::document(&stated, &tests, draft),
         test_procedure::document(&stated, &tests, draft),
         compliance::document(&stated, &matrix, draft),
     ];
+    links::link(&mut documents);
     Documents {
         documents,
         matrix,

@@ -672,3 +672,135 @@ fn anchors_come_from_clause_ids_and_references_link_across_documents() {
             .contains("<a href=\"test-procedure.html#clause-12-9-4-1\">12.9.4.1</a>")
     );
 }
+
+/// The `id` attributes of an HTML page.
+fn ids(html: &str) -> std::collections::BTreeSet<String> {
+    html.split("id=\"")
+        .skip(1)
+        .filter_map(|s| s.split('"').next())
+        .map(str::to_owned)
+        .collect()
+}
+
+/// `html` without the elements that open with `open` and close with `close` (not nested).
+fn drop_elements(html: &str, open: &str, close: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find(open) {
+        out.push_str(&rest[..i]);
+        rest = rest[i..]
+            .find(close)
+            .map_or("", |j| &rest[i + j + close.len()..]);
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The clause-number-shaped tokens of a text with the anchor each would have: "11.2.2" →
+/// "clause-11-2-2", "5.3.3.1.2 a)" → "clause-5-3-3-1-2-a".
+fn clause_numbers(text: &str) -> Vec<(String, String)> {
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        let boundary =
+            i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b".-+_/".contains(&b[i - 1]));
+        if !(b[i].is_ascii_digit() && boundary) {
+            i += 1;
+            continue;
+        }
+        let mut end = i;
+        let mut dots = 0;
+        loop {
+            while end < b.len() && b[end].is_ascii_digit() {
+                end += 1;
+            }
+            if end + 1 < b.len() && b[end] == b'.' && b[end + 1].is_ascii_digit() {
+                end += 1;
+                dots += 1;
+            } else {
+                break;
+            }
+        }
+        let mut anchor = format!("clause-{}", text[i..end].replace('.', "-"));
+        let mut token_end = end;
+        if text[end..].len() >= 3
+            && b[end] == b' '
+            && b[end + 1].is_ascii_lowercase()
+            && b[end + 2] == b')'
+        {
+            anchor.push('-');
+            anchor.push(b[end + 1] as char);
+            token_end = end + 3;
+        } else if end < b.len() && b[end].is_ascii_alphanumeric() {
+            dots = 0;
+        }
+        if dots > 0 {
+            out.push((text[i..token_end].to_owned(), anchor));
+        }
+        i = token_end.max(i + 1);
+    }
+    out
+}
+
+#[test]
+fn clause_numbers_in_the_text_link_to_their_clause_and_no_link_dangles() {
+    for path in documents() {
+        let dir = tempfile::tempdir().unwrap();
+        let r = render(&path, dir.path(), &["--format", "html"]);
+        let pages = [
+            ("specification.html", &r.spec_html),
+            ("test-procedure.html", &r.proc_html),
+            ("compliance-matrix.html", &r.matrix_html),
+        ];
+        let printed: BTreeMap<&str, _> = pages.iter().map(|(f, h)| (*f, ids(h))).collect();
+        for (file, html) in pages {
+            // Every link reaches an anchor its page has.
+            for href in html
+                .split("href=\"")
+                .skip(1)
+                .filter_map(|s| s.split('"').next())
+            {
+                let (target, anchor) = href.split_once('#').unwrap_or((href, ""));
+                let target = if target.is_empty() { file } else { target };
+                assert!(
+                    printed.get(target).is_some_and(|ids| ids.contains(anchor)),
+                    "{}: {file} links to {href}, which is not printed",
+                    path.display()
+                );
+            }
+            // The project's own sentences: no bare number of a clause the documents print.
+            let body = &html[html.find("<main").unwrap_or(0)..];
+            // Values are quantities ("4.5 %"); a value that is a clause number is a link.
+            let text = drop_elements(&without_writer_text(body), "<span class=\"value", "</span>");
+            let mut text = drop_elements(&text, "<a ", "</a>");
+            for h in 1..=6 {
+                text = drop_elements(&text, &format!("<h{h}"), &format!("</h{h}>"));
+            }
+            let text = drop_elements(&text, "<", ">");
+            for (token, anchor) in clause_numbers(&text) {
+                let head: u32 = token.split('.').next().unwrap().parse().unwrap();
+                let owner = if (9..=12).contains(&head) {
+                    "test-procedure.html"
+                } else {
+                    "specification.html"
+                };
+                assert!(
+                    !printed[owner].contains(&anchor),
+                    "{}: {file} prints the clause number {token} without a link to {owner}#{anchor}",
+                    path.display()
+                );
+            }
+        }
+    }
+    // One by hand: the equipment of the insulation test names 11.2.2 as a link.
+    let dir = tempfile::tempdir().unwrap();
+    let path = common::root().join("examples/tactical-mems-digital.yaml");
+    let r = render(&path, dir.path(), &["--format", "html"]);
+    assert!(
+        r.proc_html
+            .contains("standard operating equipment of <a href=\"#clause-11-2-2\">11.2.2</a>"),
+        "{}",
+        around(&r.proc_html, "standard operating equipment of")
+    );
+}
