@@ -4,7 +4,7 @@
 //! dangles. The project's own sentences link every such number; the writer's text links only
 //! numbers of three or more levels ("5.3.3.1.1", "12.11.3.2") or lettered items, since "5.5 V" or
 //! "firmware 2.1" in free text are quantities, not clauses. A filled value that is a clause number
-//! (a Part I "clause ___" blank) links as a whole.
+//! of two or more levels (a Part I "clause ___" blank) links as a whole.
 
 use std::collections::HashMap;
 
@@ -84,10 +84,13 @@ fn linked(inlines: Vec<Inline>, targets: &Targets, written: bool) -> Vec<Inline>
         match i {
             Inline::Text(t) => split(&t, targets, written, &mut out),
             // A "clause ___" blank of Part I the writer filled with a clause number.
-            Inline::Value(v) if targets.0.contains_key(v.as_str()) => out.push(Inline::Ref(Ref {
-                text: v.clone(),
-                ..targets.0[v.as_str()].clone()
-            })),
+            // A bare "10" is a count, never a clause.
+            Inline::Value(v) if v.contains('.') && targets.0.contains_key(v.as_str()) => {
+                out.push(Inline::Ref(Ref {
+                    text: v.clone(),
+                    ..targets.0[v.as_str()].clone()
+                }))
+            }
             Inline::Emphasis(v) => out.push(Inline::Emphasis(linked(v, targets, written))),
             Inline::Strong(v) => out.push(Inline::Strong(linked(v, targets, written))),
             other => out.push(other),
