@@ -96,11 +96,76 @@ pub fn schema() -> Value {
         "title".into(),
         json!(format!("CVG specification ({})", catalog().standard)),
     );
-    root_obj.insert(
-        "$defs".into(),
-        Value::Object(generator.take_definitions(true).into_iter().collect()),
-    );
+    let mut defs: Map<String, Value> = generator.take_definitions(true).into_iter().collect();
+    defs.insert("QualifiedValue".into(), qualified_value());
+    defs.insert("DecisionRule".into(), decision_rule());
+    root_obj.insert("$defs".into(), Value::Object(defs));
     root
+}
+
+/// The qualified form of a requirement's value (`spec::qualifiers`): the limit as `value`,
+/// `maximum` and/or `minimum`, a `typical` value, and the qualifiers.
+fn qualified_value() -> Value {
+    use crate::spec::qualifiers::{CONDITIONS, OTHER_CONDITION};
+    let figure = json!({"type": ["string", "number"]});
+    let mut conditions = Map::new();
+    for (name, dim, unit, _, _) in CONDITIONS {
+        conditions.insert(
+            name.into(),
+            json!({"type": "string", "description": format!("a {} or a range (\"-20 .. 60 {unit}\")", dim.name())}),
+        );
+    }
+    conditions.insert(
+        OTHER_CONDITION.into(),
+        json!({"type": "string", "description": "any other condition, in words"}),
+    );
+    json!({
+        "description": "A requirement's value as a datasheet states it: the limit (`value` in the compact form, or one-sided `maximum`/`minimum`), a `typical` value, and its qualifiers (5.3).",
+        "type": "object",
+        "properties": {
+            "value": {"description": "the limit in the blank's compact form", "type": ["string", "number"]},
+            "unit": {"description": "the unit of bare numbers in value, maximum, minimum and typical", "type": "string"},
+            "maximum": {"description": "a one-sided upper limit", "type": figure["type"]},
+            "minimum": {"description": "a one-sided lower limit", "type": figure["type"]},
+            "typical": {"description": "a typical value (not a limit)", "type": figure["type"]},
+            "statistic": {"description": "the statistic of the limit (maximum, 1-sigma, 3-sigma, …); where the clause has a statistic blank, this is that blank", "type": "string"},
+            "scope": {"description": "what the statistic is taken over", "enum": ["population", "in-run"]},
+            "conditions": {
+                "description": "the conditions the limit holds under, each a typed value or range",
+                "type": "object",
+                "properties": conditions,
+                "additionalProperties": false,
+            },
+            "verification": {"description": "how the requirement is verified; analysis and inspection need no test", "enum": ["test", "analysis", "inspection", "demonstration"]},
+            "basis": {"description": "what the figure rests on; characterization takes it out of the acceptance class", "enum": ["production-test", "characterization", "similarity", "assumed"]},
+            "decision_rule": {"$ref": "#/$defs/DecisionRule"},
+        },
+        "additionalProperties": false,
+        "anyOf": [
+            {"required": ["value"]},
+            {"required": ["maximum"]},
+            {"required": ["minimum"]},
+            {"required": ["typical"]},
+        ],
+    })
+}
+
+/// The decision rule (ISO/IEC 17025:2017 7.1.3): simple, or guarded with a guard band.
+fn decision_rule() -> Value {
+    json!({
+        "description": "The decision rule agreed before testing (ISO/IEC 17025 7.1.3): simple acceptance, or guarded acceptance with a guard band (a fraction of the limit such as \"10 %\", or an amount in the limit's unit on a requirement).",
+        "anyOf": [
+            {"enum": ["simple"]},
+            {
+                "type": "object",
+                "properties": {
+                    "rule": {"enum": ["simple", "guarded"]},
+                    "guard_band": {"type": "string"},
+                },
+                "additionalProperties": false,
+            },
+        ],
+    })
 }
 
 struct Forms {
@@ -150,11 +215,24 @@ fn blank_schema(c: &Clause, b: &Blank, forms: &Forms) -> Value {
     };
     match b.kind {
         BlankKind::Value if b.units.is_empty() && !b.open_unit => {
-            nullable(vec![json!({"type": "number"})], d)
+            let mut alternatives = vec![json!({"type": "number"})];
+            if crate::spec::qualifiers::takes_qualifiers(c, b) {
+                alternatives.push(json!({"$ref": "#/$defs/QualifiedValue"}));
+            }
+            nullable(alternatives, d)
         }
-        BlankKind::Value => nullable(vec![text, forms.quantity.clone()], d),
-        BlankKind::Range => nullable(vec![text, forms.range.clone()], d),
-        BlankKind::Tolerance => nullable(vec![text, forms.tolerance.clone()], d),
+        BlankKind::Value | BlankKind::Range | BlankKind::Tolerance => {
+            let form = match b.kind {
+                BlankKind::Range => forms.range.clone(),
+                BlankKind::Tolerance => forms.tolerance.clone(),
+                _ => forms.quantity.clone(),
+            };
+            let mut alternatives = vec![text, form];
+            if crate::spec::qualifiers::takes_qualifiers(c, b) {
+                alternatives.push(json!({"$ref": "#/$defs/QualifiedValue"}));
+            }
+            nullable(alternatives, d)
+        }
         BlankKind::Statistic => nullable(choices(true), d),
         BlankKind::Choice | BlankKind::UnitChoice => nullable(choices(b.open_choice), d),
         BlankKind::ClauseReference if crate::spec::is_computed(c, b) => nullable(
@@ -220,6 +298,12 @@ fn node_schema(node: &LayoutNode, forms: &Forms, path: &str) -> Value {
     }
     if let Slot::Clause(c) = node.slot {
         reserved(&mut props, c);
+        if c.id == "6" {
+            props.insert(
+                crate::spec::qualifiers::DECISION_RULE_KEY.into(),
+                json!({"$ref": "#/$defs/DecisionRule"}),
+            );
+        }
     } else if node.is_optional_group() {
         props.insert(
             "applicable".into(),

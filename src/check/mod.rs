@@ -2,6 +2,7 @@
 //! per file.
 
 pub mod consistency;
+mod limits;
 mod resonator;
 pub mod rules;
 pub mod simulate;
@@ -31,6 +32,8 @@ pub struct FileReport {
     pub diagnostics: Vec<Diagnostic>,
     /// The compliance matrix (empty when the file could not be bound).
     pub trace: Vec<TraceEntry>,
+    /// The decision rule and every value stated in the qualified form, with its qualifiers.
+    pub limits: limits::StatedLimits,
     /// The source, for printing snippets.
     #[serde(skip)]
     pub source: Option<SourceFile>,
@@ -66,6 +69,7 @@ pub fn check_spec(path: &str, bytes: &[u8], options: Options) -> (FileReport, Op
         mut diagnostics,
     } = spec::load(path, bytes, options.limits);
     let mut trace_entries = Vec::new();
+    let mut stated_limits = limits::StatedLimits::default();
     if let Some(spec) = &spec {
         let (entries, trace_diags) = trace::trace(spec);
         trace_entries = entries;
@@ -75,13 +79,16 @@ pub fn check_spec(path: &str, bytes: &[u8], options: Options) -> (FileReport, Op
         diagnostics.extend(testability::check(spec));
         if options.release {
             diagnostics.extend(rules::empty_blanks(spec));
+            diagnostics.extend(limits::typical_only(spec));
         }
+        stated_limits = limits::report(spec);
     }
     diagnostic::sort(&mut diagnostics);
     let report = FileReport {
         path: path.to_owned(),
         diagnostics,
         trace: trace_entries,
+        limits: stated_limits,
         source,
     };
     (report, spec)

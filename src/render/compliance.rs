@@ -11,8 +11,8 @@ use serde::Serialize;
 use super::model::{self, Block, Document, Inline, Kind, Row, Table};
 use super::sections::Stated;
 use super::specification::{self, class_title};
-use super::{control, typeset};
-use crate::spec::Spec;
+use super::{control, limits, typeset};
+use crate::spec::{Basis, Filled, Spec};
 use crate::standard::catalog;
 use crate::trace::{Status, TraceEntry};
 
@@ -32,6 +32,10 @@ pub enum MatrixStatus {
     NotStated,
     /// The writer added it beyond the standard.
     WriterAdded,
+    /// Verified by analysis or inspection, as the writer states: no test is needed.
+    NoTestNeeded,
+    /// Its figure rests on characterization, not on production test: out of the acceptance class.
+    Characterization,
 }
 
 impl MatrixStatus {
@@ -44,6 +48,8 @@ impl MatrixStatus {
             MatrixStatus::NotApplicable => "not applicable",
             MatrixStatus::NotStated => "not stated",
             MatrixStatus::WriterAdded => "writer-added",
+            MatrixStatus::NoTestNeeded => "no test needed",
+            MatrixStatus::Characterization => "by characterization, not in acceptance",
         }
     }
 }
@@ -57,8 +63,9 @@ pub struct MatrixRow {
     pub title: String,
     /// The values stated for it, typeset.
     pub stated: Vec<String>,
-    /// How it is verified: test, inspection (or empty where nothing verifies it).
-    pub verification: &'static str,
+    /// How it is verified: test, analysis, inspection, demonstration (the writer's `verification`,
+    /// else from its tests; empty where nothing verifies it), and its own decision rule.
+    pub verification: String,
     /// The tests that verify it.
     pub tests: Vec<String>,
     /// Their clause-12 procedures.
@@ -82,13 +89,20 @@ pub const SUPPLIER_COLUMNS: [&str; 3] = [
 pub fn rows(stated: &Stated<'_>, trace: &[TraceEntry]) -> Vec<MatrixRow> {
     let spec = stated.spec();
     let mut by_row: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+    let mut qualified: BTreeMap<&str, Vec<&Filled>> = BTreeMap::new();
     for f in &spec.values {
         if let Some(owner) = row_owner(&f.clause.id) {
+            let words = limits::words(f);
             by_row.entry(owner).or_default().push(format!(
-                "{}: {}",
+                "{}: {}{}{}",
                 f.blank.name,
-                typeset::value(f.blank, &f.value)
+                words.before,
+                typeset::value(f.blank, &f.value),
+                words.after
             ));
+            if f.qualifiers.is_some() {
+                qualified.entry(owner).or_default().push(f);
+            }
         }
     }
     trace
@@ -100,23 +114,57 @@ pub fn rows(stated: &Stated<'_>, trace: &[TraceEntry]) -> Vec<MatrixRow> {
                 (n.clause.id == e.requirement || n.clause.id.starts_with(&below))
                     && n.remarks.as_deref().is_some_and(|r| !r.trim().is_empty())
             });
+            let own: &[&Filled] = qualified
+                .get(e.requirement.as_str())
+                .map_or(&[], Vec::as_slice);
+            let characterized = own
+                .iter()
+                .any(|f| f.basis() == Some(Basis::Characterization));
             let status = match e.status {
                 Status::NotApplicable => MatrixStatus::NotApplicable,
                 Status::WriterAdded => MatrixStatus::WriterAdded,
                 _ if values.is_empty() && !has_text && states_nothing(spec, &e.requirement) => {
                     MatrixStatus::NotStated
                 }
+                _ if characterized => MatrixStatus::Characterization,
                 Status::Verified => MatrixStatus::TestAssigned,
                 Status::NotVerified => MatrixStatus::NoTestIncluded,
                 Status::NoTestMethod => MatrixStatus::NoTestMethod,
+                Status::NoTestNeeded => MatrixStatus::NoTestNeeded,
             };
-            let verification = if e.tests.is_empty() || status == MatrixStatus::NotStated {
-                ""
+            let mut stated_ways: Vec<&'static str> = Vec::new();
+            for v in own.iter().filter_map(|f| f.verification()) {
+                if !stated_ways.contains(&v.word()) {
+                    stated_ways.push(v.word());
+                }
+            }
+            let mut verification = if status == MatrixStatus::NotStated {
+                String::new()
+            } else if !stated_ways.is_empty() {
+                stated_ways.join(", ")
+            } else if e.tests.is_empty() {
+                String::new()
             } else if e.tests.iter().all(|t| t == "6.6.1") {
-                "inspection"
+                "inspection".to_owned()
             } else {
-                "test"
+                "test".to_owned()
             };
+            let mut rules: Vec<String> = Vec::new();
+            for f in own {
+                if let Some(r) = f.qualifiers.as_ref().and_then(|q| q.decision.as_ref()) {
+                    let name = limits::rule_name(Some(r));
+                    if !rules.contains(&name) {
+                        rules.push(name);
+                    }
+                }
+            }
+            if !rules.is_empty() && !verification.is_empty() {
+                verification.push_str(&format!("; {}", rules.join("; ")));
+            }
+            let mut classes = e.classes.clone();
+            if characterized {
+                classes.retain(|c| c != "acceptance");
+            }
             MatrixRow {
                 requirement: e.requirement.clone(),
                 title: e.title.clone(),
@@ -124,7 +172,7 @@ pub fn rows(stated: &Stated<'_>, trace: &[TraceEntry]) -> Vec<MatrixRow> {
                 verification,
                 tests: e.tests.clone(),
                 procedures: e.procedures.clone(),
-                classes: e.classes.clone(),
+                classes,
                 status,
                 reason: e.reason.clone().unwrap_or_default(),
             }
@@ -167,7 +215,7 @@ pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Documen
                     vec![Inline::Ref(model::clause_ref(&r.requirement))],
                     vec![Inline::text(r.title.clone())],
                     join(r.stated.iter().map(|s| Inline::Value(s.clone())), "; "),
-                    vec![Inline::text(r.verification)],
+                    vec![Inline::text(r.verification.clone())],
                     join(r.tests.iter().map(|t| Inline::Ref(test_ref(spec, t))), ", "),
                     specification::refs(&r.procedures),
                     vec![Inline::text(
@@ -196,6 +244,10 @@ pub fn document(stated: &Stated<'_>, rows: &[MatrixRow], draft: bool) -> Documen
             Block::words(
                 "The specification assigns each requirement its tests; the last three columns are for the supplier to answer.",
             ),
+            Block::words(format!(
+                "Decision rule (ISO/IEC 17025 7.1.3): {}, unless a row names its own.",
+                limits::rule_name(spec.decision_rule.as_ref())
+            )),
             Block::Table(table),
         ],
         children: Vec::new(),

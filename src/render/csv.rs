@@ -38,7 +38,7 @@ pub fn matrix(rows: &[MatrixRow]) -> String {
                 r.requirement.clone(),
                 r.title.clone(),
                 r.stated.join("; "),
-                r.verification.to_owned(),
+                r.verification.clone(),
                 r.tests.join(" "),
                 r.procedures.join(" "),
                 r.classes.join(" "),

@@ -14,6 +14,7 @@ mod control;
 mod csv;
 mod equation;
 mod html;
+mod limits;
 mod markdown;
 pub mod model;
 mod references;

@@ -8,7 +8,7 @@ use std::cell::Cell;
 use std::collections::{BTreeMap, BTreeSet};
 
 use super::model::{self, Block, Inline};
-use super::{references, writer_text};
+use super::{limits, references, writer_text};
 use crate::spec::{EmptyBlank, Filled, Spec, is_computed};
 use crate::standard::{
     Blank, Clause, Part, ReferenceTarget, Sentence, SentencePart, catalog, parent_id,
@@ -247,15 +247,15 @@ fn values(stated: &Stated<'_>, c: &Clause) -> Vec<Vec<Inline>> {
         if is_computed(c, f.blank) {
             continue;
         }
-        out.push(vec![
-            Inline::text(format!(
-                "{}{}{}: ",
-                capital(&f.blank.name),
-                item_suffix(&f.blank.path, &f.path),
-                test_suffix(c, f.blank)
-            )),
-            Inline::value(f.blank, &f.value),
-        ]);
+        out.push(vec![Inline::text(format!(
+            "{}{}{}: ",
+            capital(&f.blank.name),
+            item_suffix(&f.blank.path, &f.path),
+            test_suffix(c, f.blank)
+        ))]);
+        out.last_mut()
+            .expect("just pushed")
+            .extend(qualified_value(f));
     }
     for e in stated.empty(&c.id) {
         if is_computed(c, e.blank) {
@@ -353,8 +353,23 @@ fn test_suffix(c: &Clause, blank: &Blank) -> String {
         .unwrap_or_default()
 }
 
-/// The values of one list item: the index of each blank in the clause and its inline.
-type ItemValues = Vec<(usize, Inline)>;
+/// A filled value with the words its qualifiers add around it ("at most 0.5 g", "9 °/s over −20 °C
+/// to +60 °C (typical 3 °/s)").
+pub fn qualified_value(f: &Filled) -> Vec<Inline> {
+    let words = limits::words(f);
+    let mut out = Vec::new();
+    if !words.before.is_empty() {
+        out.push(Inline::text(words.before));
+    }
+    out.push(Inline::value(f.blank, &f.value));
+    if !words.after.is_empty() {
+        out.push(Inline::text(words.after));
+    }
+    out
+}
+
+/// The values of one list item: the index of each blank in the clause and its inlines.
+type ItemValues = Vec<(usize, Vec<Inline>)>;
 
 /// The clause's sentence once per list item (once for a clause without lists), each blank replaced
 /// by its typeset value or, for an empty blank, a placeholder naming the clause.
@@ -366,7 +381,7 @@ fn fill_sentences(stated: &Stated<'_>, c: &Clause, sentence: &Sentence) -> Vec<V
             items
                 .entry(item_suffix(&f.blank.path, &f.path))
                 .or_default()
-                .push((i, Inline::value(f.blank, &f.value)));
+                .push((i, qualified_value(f)));
         }
     }
     for e in stated.empty(&c.id) {
@@ -374,7 +389,7 @@ fn fill_sentences(stated: &Stated<'_>, c: &Clause, sentence: &Sentence) -> Vec<V
             items
                 .entry(item_suffix(&e.blank.path, &e.path))
                 .or_default()
-                .push((i, stated.placeholder(e.blank, c)));
+                .push((i, vec![stated.placeholder(e.blank, c)]));
         }
     }
     let mut keyed: Vec<(Vec<usize>, ItemValues)> = items
@@ -400,12 +415,12 @@ fn fill_sentences(stated: &Stated<'_>, c: &Clause, sentence: &Sentence) -> Vec<V
         .collect()
 }
 
-fn write_parts(parts: &[SentencePart], values: &[(usize, Inline)], out: &mut Vec<Inline>) {
+fn write_parts(parts: &[SentencePart], values: &[(usize, Vec<Inline>)], out: &mut Vec<Inline>) {
     for p in parts {
         match p {
             SentencePart::Text(t) => out.push(Inline::text(t.clone())),
             SentencePart::Blank(i) => match values.iter().find(|(j, _)| j == i) {
-                Some((_, v)) => out.push(v.clone()),
+                Some((_, v)) => out.extend(v.iter().cloned()),
                 None => out.push(Inline::text("(not stated)")),
             },
             SentencePart::Optional(group) => {

@@ -77,6 +77,7 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
     let spec = stated.spec();
     let mut out = Vec::new();
     match c.id.as_str() {
+        "6" => out.push(Block::words(super::limits::decision_rule_sentence(spec))),
         "6.1" => out.push(classes_table(tests)),
         "6.2.1" => out.extend(acceptance_list(tests)),
         "6.6" => out.push(tests_table(tests, true)),

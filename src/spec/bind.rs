@@ -6,6 +6,7 @@ use super::additions;
 use super::fill;
 use super::layout::{ADDITIONAL_KEY, GROUP_KEYS, LayoutNode, RESERVED_KEYS, Slot, layout};
 use super::node::{Key, Node, Value};
+use super::qualifiers::{self, DECISION_RULE_KEY, StatedRule};
 use super::{ClauseNode, EmptyBlank, Filled, Spec};
 use crate::diagnostic::{Diagnostic, Location};
 use crate::spec::additions::Link;
@@ -25,6 +26,7 @@ pub(super) fn bind(root: &Node) -> (Spec, Vec<Diagnostic>) {
             values: Vec::new(),
             empty: Vec::new(),
             additions: Default::default(),
+            decision_rule: None,
         },
         diagnostics: Vec::new(),
     };
@@ -41,6 +43,7 @@ pub(super) fn bind(root: &Node) -> (Spec, Vec<Diagnostic>) {
                 }
             }
             b.mapping(layout(), &rest, "", root.location, true, Scope::default(), true);
+            b.statistics_to_blanks();
         }
         other => b.diagnostics.push(
             Diagnostic::error(
@@ -99,6 +102,13 @@ impl Binder {
             {
                 continue;
             }
+            if let Some(c) = clause
+                && c.id == "6"
+                && name == DECISION_RULE_KEY
+            {
+                self.global_decision_rule(c, key, node, path);
+                continue;
+            }
             match layout.child(name) {
                 Some(child) => {
                     self.node(child, key, node, &join(path, name), scope.clone());
@@ -114,6 +124,102 @@ impl Binder {
                 continue;
             }
             self.record_missing(child, &join(path, name), location);
+        }
+    }
+
+    /// `quality.decision_rule`: the decision rule every requirement follows unless it states its own
+    /// (ISO/IEC 17025:2017 7.1.3); its guard band is relative, since it serves limits of every unit.
+    fn global_decision_rule(
+        &mut self,
+        clause: &'static Clause,
+        key: &Key,
+        node: &Node,
+        path: &str,
+    ) {
+        let mut problems = Vec::new();
+        let rule = qualifiers::decision_rule(node, None, &mut problems);
+        for p in problems {
+            let (sub, location) =
+                p.at.clone()
+                    .unwrap_or_else(|| (DECISION_RULE_KEY.to_owned(), node.location));
+            self.diagnostics.push(
+                Diagnostic::new(
+                    p.code,
+                    p.severity,
+                    format!("{} {}: {}", clause.id, clause.title, p.message),
+                )
+                .clauses([clause.id.clone()])
+                .at(join(path, &sub), location),
+            );
+        }
+        self.spec.decision_rule = rule.map(|rule| StatedRule {
+            rule,
+            path: join(path, &key.name),
+            location: node.location,
+        });
+    }
+
+    /// A statistic written in the qualified form of a value is the clause's statistic blank where
+    /// the clause has one beside the value: it fills that blank when empty, and must agree with it
+    /// when the writer filled both.
+    fn statistics_to_blanks(&mut self) {
+        let mut fills = Vec::new();
+        for (i, f) in self.spec.values.iter().enumerate() {
+            let Some((stat, location)) = f.qualifiers.as_ref().and_then(|q| q.statistic) else {
+                continue;
+            };
+            let parent = f.path.rsplit_once('.').map_or("", |(p, _)| p);
+            let pattern_parent = f.blank.path.rsplit_once('.').map_or("", |(p, _)| p);
+            let Some(blank) = f.clause.blanks.iter().find(|b| {
+                b.kind == crate::standard::BlankKind::Statistic
+                    && b.path.rsplit_once('.').map_or("", |(p, _)| p) == pattern_parent
+            }) else {
+                continue;
+            };
+            let name = blank
+                .path
+                .rsplit_once('.')
+                .map_or(blank.path.as_str(), |(_, n)| n);
+            let target = join(parent, name);
+            fills.push((i, f.clause, blank, target, stat, location));
+        }
+        for (i, clause, blank, target, stat, location) in fills {
+            if let Some(q) = self.spec.values[i].qualifiers.as_mut() {
+                q.statistic_is_blank = true;
+            }
+            match self.spec.values.iter().find(|v| v.path == target) {
+                Some(v) => {
+                    if v.value != fill::BlankValue::Statistic(stat) {
+                        self.diagnostics.push(
+                            Diagnostic::error(
+                                "limits/conflicting-statistic",
+                                format!(
+                                    "{} {}: the statistic {} written with the value is the clause's {} blank, which says {}; write it once",
+                                    clause.id,
+                                    clause.title,
+                                    stat.canonical(),
+                                    blank.name,
+                                    v.value_text()
+                                ),
+                            )
+                            .clauses([clause.id.clone()])
+                            .at(format!("{}.statistic", self.spec.values[i].path), location)
+                            .related(target.clone(), v.location, "the statistic blank"),
+                        );
+                    }
+                }
+                None => {
+                    self.spec.empty.retain(|e| e.path != target);
+                    self.spec.values.push(Filled {
+                        clause,
+                        blank,
+                        path: target,
+                        location,
+                        value: fill::BlankValue::Statistic(stat),
+                        qualifiers: None,
+                    });
+                }
+            }
         }
     }
 
@@ -195,7 +301,7 @@ impl Binder {
                     }
                     return;
                 }
-                let (value, problems) = fill::read(clause, blank, node);
+                let (value, qualifiers, problems) = fill::read(clause, blank, node);
                 for p in problems {
                     self.diagnostics
                         .push(fill::diagnostic(p, clause, path, node));
@@ -207,6 +313,7 @@ impl Binder {
                         path: path.to_owned(),
                         location: node.location,
                         value,
+                        qualifiers,
                     });
                 }
             }

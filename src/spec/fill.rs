@@ -2,7 +2,8 @@
 //! against the units or choices the catalog allows.
 
 use super::node::{Node, Value};
-use crate::diagnostic::{Diagnostic, Severity};
+use super::qualifiers::{self, Qualifiers};
+use crate::diagnostic::{Diagnostic, Location, Severity};
 use crate::quantity::{Dimension, Quantity, QuantityError, Range, Statistic, Tolerance, Unit};
 use crate::standard::{Blank, BlankKind, Clause, Part};
 use crate::suggest;
@@ -53,25 +54,61 @@ pub(super) struct Problem {
     pub code: &'static str,
     pub severity: Severity,
     pub message: String,
+    /// The key below the value's node the problem is about (a field of a mapping form), with its
+    /// location; `None` for the node itself.
+    pub at: Option<(String, Location)>,
 }
 
 impl Problem {
-    fn error(code: &'static str, message: String) -> Problem {
+    pub(super) fn error(code: &'static str, message: impl Into<String>) -> Problem {
         Problem {
             code,
             severity: Severity::Error,
-            message,
+            message: message.into(),
+            at: None,
         }
+    }
+
+    /// Points the problem at a key below the value's node.
+    pub(super) fn at(mut self, key: &str, location: Location) -> Problem {
+        self.at = Some((key.to_owned(), location));
+        self
     }
 }
 
-/// Reads a blank's node. Returns the value (if usable) and the problems found; a warning keeps the
-/// value, an error drops it.
+/// Reads a blank's node. Returns the value (if usable), its qualifiers where the writer used the
+/// qualified form of a requirement's value, and the problems found; a warning keeps the value, an
+/// error drops it.
 pub(super) fn read(
     clause: &Clause,
     blank: &Blank,
     node: &Node,
-) -> (Option<BlankValue>, Vec<Problem>) {
+) -> (Option<BlankValue>, Option<Qualifiers>, Vec<Problem>) {
+    if qualifiers::takes_qualifiers(clause, blank) && qualifiers::is_qualified(node) {
+        let (value, q, problems) = qualifiers::read(clause, blank, node);
+        if problems.iter().any(|p| p.severity == Severity::Error) {
+            return (None, None, problems);
+        }
+        return (value, q, problems);
+    }
+    let (value, problems) = read_plain(clause, blank, node);
+    (value, None, problems)
+}
+
+/// A value, range or tolerance blank's node in its compact or plain mapping form.
+pub(super) fn read_kind(
+    blank: &Blank,
+    node: &Node,
+    problems: &mut Vec<Problem>,
+) -> Option<BlankValue> {
+    match blank.kind {
+        BlankKind::Range => read_range(blank, node, problems),
+        BlankKind::Tolerance => read_tolerance(blank, node, problems),
+        _ => read_value(blank, node, problems),
+    }
+}
+
+fn read_plain(clause: &Clause, blank: &Blank, node: &Node) -> (Option<BlankValue>, Vec<Problem>) {
     let mut problems = Vec::new();
     let value = match blank.kind {
         BlankKind::Value => read_value(blank, node, &mut problems),
@@ -89,6 +126,7 @@ pub(super) fn read(
                     "{} of {} is a clause cross-reference that cvgspec fills from the Annex C trace; the value written here is ignored",
                     blank.name, clause.id
                 ),
+                at: None,
             });
             None
         }
@@ -174,6 +212,7 @@ fn check_unit(
                     unit.canonical(),
                     units.join(", ")
                 ),
+                at: None,
             });
         }
         true
@@ -362,7 +401,11 @@ fn unit_field(node: &Node, key: &str) -> Option<String> {
         .map(str::to_owned)
 }
 
-fn read_value(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Option<BlankValue> {
+pub(super) fn read_value(
+    blank: &Blank,
+    node: &Node,
+    problems: &mut Vec<Problem>,
+) -> Option<BlankValue> {
     let dims = &blank.dimensions;
     let text = if matches!(node.value, Value::Map(_)) {
         unknown_keys(node, &["value", "unit"], blank, problems);
@@ -597,6 +640,7 @@ fn read_statistic(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Op
                         s.canonical(),
                         blank.choices.join(", ")
                     ),
+                    at: None,
                 });
             }
             Some(BlankValue::Statistic(s))
@@ -641,6 +685,7 @@ fn read_choice(blank: &Blank, node: &Node, problems: &mut Vec<Problem>) -> Optio
                 blank.name,
                 options.join(", ")
             ),
+            at: None,
         });
         return Some(BlankValue::Text(text.to_owned()));
     }
@@ -673,11 +718,15 @@ fn read_text(node: &Node, problems: &mut Vec<Problem>) -> Option<BlankValue> {
 
 /// Turns a problem into a located diagnostic naming the blank's clause.
 pub(super) fn diagnostic(p: Problem, clause: &Clause, path: &str, node: &Node) -> Diagnostic {
+    let (path, location) = match &p.at {
+        Some((key, location)) => (format!("{path}.{key}"), *location),
+        None => (path.to_owned(), node.location),
+    };
     Diagnostic::new(
         p.code,
         p.severity,
         format!("{} {}: {}", clause.id, clause.title, p.message),
     )
     .clauses([clause.id.clone()])
-    .at(path, node.location)
+    .at(path, location)
 }

@@ -10,6 +10,7 @@ mod fill;
 pub mod layout;
 mod load;
 pub mod node;
+pub mod qualifiers;
 mod required;
 
 use std::collections::BTreeMap;
@@ -18,6 +19,10 @@ pub use additions::{AddedRequirement, AddedTest, Additions, AdditionsSchema, Lin
 pub use bind::is_test as is_test_clause;
 pub use fill::{BlankValue, is_computed};
 pub use load::Limits;
+pub use qualifiers::{
+    Basis, ConditionValue, DecisionRule, GuardBand, LimitCondition, Qualifiers, Scope, Sense,
+    StatedRule, Verification,
+};
 pub use required::{Need, holds};
 
 use crate::diagnostic::{Diagnostic, Location};
@@ -45,6 +50,9 @@ pub struct Spec {
     pub empty: Vec<EmptyBlank>,
     /// The writer-added requirements and tests.
     pub additions: Additions,
+    /// The decision rule of `quality.decision_rule` (ISO/IEC 17025:2017 7.1.3); `None` is simple
+    /// acceptance.
+    pub decision_rule: Option<StatedRule>,
 }
 
 /// A clause node that is present in the document.
@@ -81,9 +89,31 @@ pub struct Filled {
     pub location: Location,
     /// The value.
     pub value: BlankValue,
+    /// Its qualifiers, where the writer used the qualified form (typical, one-sided limits,
+    /// statistic, conditions, verification, basis, decision rule).
+    pub qualifiers: Option<Qualifiers>,
 }
 
 impl Filled {
+    /// How the requirement is verified where the writer said so.
+    pub fn verification(&self) -> Option<Verification> {
+        self.qualifiers.as_ref().and_then(|q| q.verification)
+    }
+
+    /// What the figure rests on where the writer said so.
+    pub fn basis(&self) -> Option<Basis> {
+        self.qualifiers.as_ref().and_then(|q| q.basis)
+    }
+
+    /// The decision rule that applies to this value: its own, else the document's, else simple
+    /// acceptance (`None`).
+    pub fn decision_rule<'a>(&'a self, spec: &'a Spec) -> Option<&'a StatedRule> {
+        self.qualifiers
+            .as_ref()
+            .and_then(|q| q.decision.as_ref())
+            .or(spec.decision_rule.as_ref())
+    }
+
     /// The value as the writer wrote it, with its unit ("0.2 s", "-40 .. 85 degC").
     pub fn value_text(&self) -> String {
         match &self.value {

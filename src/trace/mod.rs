@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use serde::Serialize;
 
 use crate::diagnostic::{Diagnostic, Location};
-use crate::spec::Spec;
+use crate::spec::{Spec, Verification};
 use crate::standard::{Clause, catalog};
 use crate::suggest;
 
@@ -28,6 +28,8 @@ pub enum Status {
     NotApplicable,
     /// The writer added it beyond the standard.
     WriterAdded,
+    /// The writer states it is verified by analysis or inspection, so it needs no test.
+    NoTestNeeded,
 }
 
 impl Status {
@@ -39,6 +41,7 @@ impl Status {
             Status::NoTestMethod => "no test method",
             Status::NotApplicable => "not applicable",
             Status::WriterAdded => "writer-added",
+            Status::NoTestNeeded => "no test needed",
         }
     }
 }
@@ -110,6 +113,8 @@ pub fn trace(spec: &Spec) -> (Vec<TraceEntry>, Vec<Diagnostic>) {
             Status::Verified
         } else if methods.is_empty() {
             Status::NoTestMethod
+        } else if verified_otherwise(spec, requirement).is_some() {
+            Status::NoTestNeeded
         } else {
             diags.push(
                 Diagnostic::warning(
@@ -182,6 +187,42 @@ fn entry(
         classes,
         reason: None,
     }
+}
+
+/// How the writer says a requirement is verified where it is not by test: the `verification` of
+/// its qualified values, where at least one says analysis or inspection and none says test or
+/// demonstration. Such a requirement needs no test.
+pub fn verified_otherwise(spec: &Spec, requirement: &str) -> Option<Verification> {
+    let mut found = None;
+    for f in spec
+        .values
+        .iter()
+        .filter(|f| row_owner(&f.clause.id) == Some(requirement))
+    {
+        match f.verification() {
+            Some(v @ (Verification::Analysis | Verification::Inspection)) => {
+                found.get_or_insert(v);
+            }
+            Some(Verification::Test | Verification::Demonstration) => return None,
+            None => {}
+        }
+    }
+    found
+}
+
+/// The matrix row a clause's values belong to: its own, or that of the nearest enclosing clause
+/// that has one (an Annex C row or a trace link).
+pub fn row_owner(id: &str) -> Option<&'static str> {
+    static ROWS: OnceLock<HashSet<&'static str>> = OnceLock::new();
+    let rows = ROWS.get_or_init(|| requirement_methods().iter().map(|(r, _)| *r).collect());
+    let mut cur = Some(id);
+    while let Some(c) = cur {
+        if let Some(r) = rows.get(c) {
+            return Some(r);
+        }
+        cur = crate::standard::parent_id(c);
+    }
+    None
 }
 
 /// The writer's ids, by id: what check_link and the 6.6 rule ask of every link, answered by a

@@ -236,9 +236,27 @@ pub fn bias(spec: &Spec) -> Vec<Diagnostic> {
     };
     let unit = &lim.unit;
     let mut terms = Vec::new();
+    // A bias limit stated over a temperature condition (the qualified form) is budgeted over that
+    // range, not over the whole operating range of 5.6.4.4.
+    let over = lim_f
+        .qualifiers
+        .as_ref()
+        .and_then(|q| q.temperature_range())
+        .map(|r| {
+            (
+                lim_f,
+                r,
+                "5.3.3.1.1 temperature condition of the bias limit",
+            )
+        });
+    let range_of = over.or_else(|| {
+        operating_temperature(spec)
+            .first()
+            .map(|(f, r)| (*f, *r, "5.6.4.4 operating temperature range"))
+    });
     if !excepted(spec, "5.3.3.1.2.b")
         && let Some((dt_f, dt)) = quantity(spec, "5.3.3.1.2.b", "temperature sensitivity")
-        && let Some((op_f, op)) = operating_temperature(spec).first().copied()
+        && let Some((op_f, op, op_label)) = range_of
     {
         let reference = quantity(spec, "5.3.2.2.1", "reference temperature");
         let (ref_si, ref_text, assumption) = match reference {
@@ -259,10 +277,10 @@ pub fn bias(spec: &Spec) -> Vec<Diagnostic> {
         let value = dt.si_difference() * delta;
         let t_unit = &op.low.unit;
         let corner_text = show_absolute(corner, t_unit);
-        let mut from = vec![
-            (dt_f, "5.3.3.1.2.b DT"),
-            (op_f, "5.6.4.4 operating temperature range"),
-        ];
+        let mut from = vec![(dt_f, "5.3.3.1.2.b DT")];
+        if !std::ptr::eq(op_f, lim_f) {
+            from.push((op_f, op_label));
+        }
         if let (Some((rf, _)), Some(_)) = (reference, assumption.as_ref()) {
             from.push((rf, "5.3.2.2.1 reference temperature"));
         }
