@@ -164,7 +164,16 @@ requirements:
     systematic:
       compensation: internal
     bias:
-      limit: 25 deg/h
+      # As a datasheet states it: the ±25 °/h limit holds over the whole operating range of
+      # 5.6.4.4 (the budget in the header), tested on every gyro; the typical figure is this
+      # example's own, like its other figures.
+      limit:
+        maximum: 25 deg/h
+        typical: 10 deg/h
+        conditions:
+          temperature: -40 .. 85 degC
+        verification: test
+        basis: production-test
       sign: plus-minus
       trend:
         limit: 0.5 (deg/h)/h
@@ -477,6 +486,7 @@ requirements:
     mtbf:
       minimum: 100000 h
 quality:
+  decision_rule: simple
   classification:
     remarks: Acceptance, qualification and reliability tests per 6.2, 6.3 and 6.4.
   acceptance:

@@ -30,6 +30,15 @@ pub struct RuleReport {
     pub guard_band_kind: Option<&'static str>,
 }
 
+/// A condition a limit holds under.
+#[derive(Debug, Serialize)]
+pub struct ConditionReport {
+    /// Its name ("temperature", "supply", …, "other").
+    pub name: String,
+    /// Its value or range as written.
+    pub value: String,
+}
+
 /// One qualified value.
 #[derive(Debug, Serialize)]
 pub struct LimitReport {
@@ -60,8 +69,8 @@ pub struct LimitReport {
     /// What the statistic is taken over.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub scope: Option<crate::spec::Scope>,
-    /// The conditions, by name, as written.
-    pub conditions: Vec<(String, String)>,
+    /// The conditions, as written.
+    pub conditions: Vec<ConditionReport>,
     /// How it is verified.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub verification: Option<crate::spec::Verification>,
@@ -128,7 +137,10 @@ fn one(f: &Filled, q: &Qualifiers) -> LimitReport {
                     ConditionValue::Range(r) => r.to_string(),
                     ConditionValue::Text(t) => t.clone(),
                 };
-                (c.name.clone(), v)
+                ConditionReport {
+                    name: c.name.clone(),
+                    value: v,
+                }
             })
             .collect(),
         verification: q.verification,

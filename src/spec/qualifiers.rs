@@ -202,9 +202,10 @@ impl Walk {
             Sense::Upper
         } else if t.ends_with("at least") {
             Sense::Lower
-        } else if [" and", " or", " nor", ", nor"]
-            .iter()
-            .any(|w| t.ends_with(w) || t == w.trim())
+        } else if t.is_empty()
+            || [" and", " or", " nor", ", nor"]
+                .iter()
+                .any(|w| t.ends_with(w) || t == w.trim())
         {
             self.previous
         } else {

@@ -20,6 +20,7 @@ mod limits_ids;
 mod model_equation;
 mod model_text;
 mod new_template;
+mod qualified_limits;
 mod quantity;
 mod readme;
 mod release;
