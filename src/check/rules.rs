@@ -319,7 +319,7 @@ pub const RULES: &[Rule] = &[
         "consistency/bias-budget",
         Error,
         "5.3.3.1.1, 5.3, 5.3.3.1.2.a, 5.3.3.1.2.b, 5.3.3.1.2.d, 5.6.4.5",
-        "the bias limit is smaller than DT·ΔT over the operating range plus Da·a plus the ramp term at the steepest operating thermal shock (warning where ΔT is taken from the 5.3.2.2.1 reference)",
+        "the bias limit is smaller than DT·ΔT over the operating range (over its own temperature condition where the limit states one) plus Da·a plus the ramp term at the steepest operating thermal shock (warning where ΔT is taken from the 5.3.2.2.1 reference)",
     ),
     rule(
         "consistency/reference-outside-range",

@@ -27,11 +27,12 @@ fn diagnostics(v: &Value) -> Vec<Value> {
     v["files"][0]["diagnostics"].as_array().unwrap().clone()
 }
 
-fn find<'a>(diags: &'a [Value], code: &str, path: &str) -> &'a Value {
+fn find(diags: &[Value], code: &str, path: &str) -> Value {
     diags
         .iter()
         .find(|d| d["code"] == code && d["path"] == path)
         .unwrap_or_else(|| panic!("no {code} at {path}: {diags:#?}"))
+        .clone()
 }
 
 fn errors(v: &Value) -> Vec<Value> {

@@ -224,7 +224,8 @@ fn operating_ramp(spec: &Spec) -> Option<(&Filled, &Range, &Filled, &Quantity, f
     .max_by(|a, b| a.4.total_cmp(&b.4))
 }
 
-/// 5.3.3.1.1 bias limit against DT·ΔT (5.3.3.1.2.b over the operating range of 5.6.4.4, about the
+/// 5.3.3.1.1 bias limit against DT·ΔT (5.3.3.1.2.b over the operating range of 5.6.4.4, or over the
+/// limit's own temperature condition where the qualified form states one, about the
 /// 5.3.2.2.1 reference temperature where one is stated, else about the range's middle, the reference
 /// that gives the smallest ΔT), Da·a (5.3.3.1.2.a) and the temperature ramp term DṪ·Ṫ (5.3.3.1.2.d
 /// at the steepest operating ramp, a 5.6.4.5 thermal shock level of the operating set). The gradient
