@@ -591,3 +591,81 @@ requirements:
         "{d:#}"
     );
 }
+
+#[test]
+fn a_scale_factor_tolerance_over_a_temperature_condition_is_budgeted_over_it() {
+    // 5.3.2.2.1: 400 ppm over 0..45 °C about 22.5 °C (ΔT 22.5 °C). Scaled to the operating
+    // −40..85 °C (ΔT 62.5 °C) it is 400 × 62.5/22.5 ≈ 1111 ppm, above the ±0.1 % tolerance; over
+    // the tolerance's own condition −10..55 °C (ΔT 32.5 °C) it is 400 × 32.5/22.5 ≈ 578 ppm, within.
+    let text = |nominal: &str| {
+        format!(
+            "\
+requirements:
+  scale_factor:
+    ranges:
+      - nominal: {nominal}
+    sensitivities:
+      temperature:
+        limit: 400 ppm
+        reference_temperature: 22.5 degC
+        range: 0 .. 45 degC
+  environmental:
+    environments:
+      temperature:
+        levels:
+          - applies_to: operating
+            range: -40 .. 85 degC
+"
+        )
+    };
+    let (_, v) = check_text(&text("10 (deg/s)/V ± 0.1 %"), &[]);
+    let d = find(
+        &diagnostics(&v),
+        "consistency/scale-factor-budget",
+        "requirements.scale_factor.ranges.0.nominal",
+    );
+    assert!(
+        d["message"].as_str().unwrap().contains("1.11e3 ppm")
+            || d["message"].as_str().unwrap().contains("1110 ppm"),
+        "{d:#}"
+    );
+    let (_, v) = check_text(
+        &text("{value: 10 (deg/s)/V ± 0.1 %, conditions: {temperature: -10 .. 55 degC}}"),
+        &[],
+    );
+    assert!(
+        !diagnostics(&v)
+            .iter()
+            .any(|d| d["code"] == "consistency/scale-factor-budget"),
+        "{:#?}",
+        diagnostics(&v)
+    );
+}
+
+#[test]
+fn the_schema_takes_the_qualified_form_and_the_decision_rule() {
+    let schema = cvgspec::schema::schema();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    let yaml = |text: &str| -> Value { serde_saphyr::from_str(text).expect("YAML") };
+    let good = yaml(&format!(
+        "{QUALIFIED}quality:\n  decision_rule: {{rule: guarded, guard_band: 5 %}}\n"
+    ));
+    let problems: Vec<String> = validator
+        .iter_errors(&good)
+        .map(|e| e.to_string())
+        .collect();
+    assert!(problems.is_empty(), "{problems:#?}");
+    for (from, to) in [
+        ("verification: inspection", "verification: analyse"),
+        ("basis: characterization", "basis: guessed"),
+        ("scope: population", "scope: everyone"),
+        ("temperature: -20 .. 60 degC", "temperatur: -20 .. 60 degC"),
+        ("typical: 3 deg/s", "typcal: 3 deg/s"),
+    ] {
+        assert!(QUALIFIED.contains(from), "{from}");
+        let bad = yaml(&QUALIFIED.replace(from, to));
+        assert!(!validator.is_valid(&bad), "the schema rejects {to}");
+    }
+    let bad = yaml("quality:\n  decision_rule: {rule: guardded}\n");
+    assert!(!validator.is_valid(&bad));
+}

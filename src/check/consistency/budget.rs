@@ -129,7 +129,34 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
         let mut assumption = None;
         let stated = range(spec, "5.3.2.2.1", "temperature range");
         let reference = quantity(spec, "5.3.2.2.1", "reference temperature");
-        if let (Some((r_f, r)), Some(op)) = (stated, operating_temperature(spec).first()) {
+        // A tolerance stated over a temperature condition (the qualified form) is budgeted over
+        // that range instead of the operating range of 5.6.4.4.
+        let condition = values(spec, "5.3.2", "scale factor").find_map(|f| {
+            f.qualifiers
+                .as_ref()
+                .and_then(|q| q.temperature_range())
+                .map(|r| (f, r))
+        });
+        let target = condition
+            .map(|(f, r)| {
+                (
+                    f,
+                    r,
+                    "the temperature condition of the tolerance",
+                    "5.3.2 temperature condition",
+                )
+            })
+            .or_else(|| {
+                operating_temperature(spec).first().map(|(f, r)| {
+                    (
+                        *f,
+                        *r,
+                        "the operating range",
+                        "5.6.4.4 operating temperature range",
+                    )
+                })
+            });
+        if let (Some((r_f, r)), Some(op)) = (stated, target) {
             let ref_si = reference.map_or(0.5 * (r.low.si() + r.high.si()), |(_, q)| q.si());
             let (dt_stated, _) = farthest(ref_si, r);
             let (dt_op, corner) = farthest(ref_si, op.1);
@@ -137,8 +164,9 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
                 value *= dt_op / dt_stated;
                 let unit = &r.low.unit;
                 text = format!(
-                    "temperature change {lim} over {r} {} scaled to the operating range {} {} at its corner {}: {lim} × {}/{} = {}",
+                    "temperature change {lim} over {r} {} scaled to {} {} {} at its corner {}: {lim} × {}/{} = {}",
                     cite(r_f),
+                    op.2,
                     op.1,
                     cite(op.0),
                     show_absolute(corner, unit),
@@ -147,7 +175,7 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
                     ppm(value),
                 );
                 from.push((r_f, "5.3.2.2.1 temperature range"));
-                from.push((op.0, "5.6.4.4 operating temperature range"));
+                from.push((op.0, op.3));
                 assumption = Some(format!(
                     "the scale factor changes linearly with temperature beyond {r}"
                 ));
