@@ -669,3 +669,31 @@ fn the_schema_takes_the_qualified_form_and_the_decision_rule() {
     let bad = yaml("quality:\n  decision_rule: {rule: guardded}\n");
     assert!(!validator.is_valid(&bad));
 }
+
+#[test]
+fn the_sense_of_a_blank_is_read_from_its_sentence() {
+    use cvgspec::spec::Sense;
+    use cvgspec::spec::qualifiers::sense;
+    let cat = cvgspec::standard::catalog();
+    let of = |clause: &str, key: &str| {
+        let c = cat.clause(clause).unwrap();
+        let b = c
+            .blanks
+            .iter()
+            .find(|b| b.path.ends_with(key))
+            .unwrap_or_else(|| panic!("{clause} has no blank {key}"));
+        sense(c, b)
+    };
+    // "shall not exceed {limit}"
+    assert_eq!(of("5.3.2.1.2", ".limit"), Sense::Upper);
+    // "shall stay within {sign}{limit}": the sign between does not break the bound
+    assert_eq!(of("5.3.3.1.1", "bias.limit"), Sense::Upper);
+    // "not exceed[ {a} of full scale][ and {b} of output]"
+    assert_eq!(of("5.3.2.1.1", ".of_output"), Sense::Upper);
+    // "shall store at least {minimum}"
+    assert_eq!(of("5.3.7.2", ".minimum"), Sense::Lower);
+    // "The gyro shall weigh {value}"
+    assert_eq!(of("5.4.4", ".value"), Sense::Neutral);
+    // "from {negative} to {positive}"
+    assert_eq!(of("5.3.1", ".positive"), Sense::Neutral);
+}
