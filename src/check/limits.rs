@@ -168,9 +168,12 @@ pub fn report(spec: &Spec) -> StatedLimits {
 pub fn typical_only(spec: &Spec) -> Vec<Diagnostic> {
     spec.values
         .iter()
-        .filter(|f| f.qualifiers.as_ref().is_some_and(|q| !q.limited))
-        .filter(|f| spec.clauses.get(&f.clause.id).is_none_or(|n| n.applicable))
-        .map(|f| {
+        .filter_map(|f| {
+            let q = f.qualifiers.as_ref().filter(|q| !q.limited)?;
+            Some((f, q.typical_location.unwrap_or(f.location)))
+        })
+        .filter(|(f, _)| spec.clauses.get(&f.clause.id).is_none_or(|n| n.applicable))
+        .map(|(f, location)| {
             Diagnostic::warning(
                 "limits/typical-only",
                 format!(
@@ -182,7 +185,7 @@ pub fn typical_only(spec: &Spec) -> Vec<Diagnostic> {
                 ),
             )
             .clauses([f.clause.id.clone(), "5.3".to_owned()])
-            .at(format!("{}.typical", f.path), f.location)
+            .at(format!("{}.typical", f.path), location)
         })
         .collect()
 }

@@ -209,6 +209,26 @@ impl Binder {
                     }
                 }
                 None => {
+                    if !blank.open_choice
+                        && !blank.choices.is_empty()
+                        && !blank.choices.iter().any(|c| c == stat.canonical())
+                    {
+                        self.diagnostics.push(
+                            Diagnostic::warning(
+                                "schema/not-in-standard-list",
+                                format!(
+                                    "{} {}: {} is {}, which the standard does not list here ({})",
+                                    clause.id,
+                                    clause.title,
+                                    blank.name,
+                                    stat.canonical(),
+                                    blank.choices.join(", ")
+                                ),
+                            )
+                            .clauses([clause.id.clone()])
+                            .at(format!("{}.statistic", self.spec.values[i].path), location),
+                        );
+                    }
                     self.spec.empty.retain(|e| e.path != target);
                     self.spec.values.push(Filled {
                         clause,

@@ -357,6 +357,8 @@ pub struct Qualifiers {
     pub minimum: Option<BlankValue>,
     /// A typical value.
     pub typical: Option<BlankValue>,
+    /// Where the typical value is.
+    pub typical_location: Option<Location>,
     /// Whether a limit is stated (`value`, `maximum` or `minimum`); false for a typical value only.
     pub limited: bool,
     /// The statistic, and whether it filled the clause's own statistic blank.
@@ -604,6 +606,7 @@ pub(super) fn read(
         sense,
         maximum: maximum.map(|(v, _)| v),
         minimum: minimum.map(|(v, _)| v),
+        typical_location: get(entries, "typical").map(|(_, n)| n.location),
         typical: typical.map(|(v, _)| v),
         limited,
         statistic,

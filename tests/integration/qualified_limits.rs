@@ -503,7 +503,10 @@ requirements:
     )
     .clone();
     assert_eq!(d["severity"], "warning");
-    assert_eq!(d["line"], 5);
+    assert_eq!(
+        (d["line"].as_u64(), d["column"].as_u64()),
+        (Some(5), Some(18))
+    );
     assert!(d["message"].as_str().unwrap().contains("3 deg/s"), "{d:#}");
     let limited = text.replace(
         "typical: 3 deg/s",
