@@ -94,14 +94,17 @@ pub fn standing(spec: &Spec, t: &ReferenceTo) -> Standing {
         .and_then(|c| c.path.clone())
         .unwrap_or_default();
     let prefix = format!("{node}.");
+    let within = format!("{}.", t.clause);
+    let key_is = |rel: &str, k: &str| {
+        rel.strip_prefix(k)
+            .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+    };
     let filled = spec.values.iter().any(|f| {
-        (f.clause.id == t.clause || f.clause.id.starts_with(&format!("{}.", t.clause)))
+        (f.clause.id == t.clause || f.clause.id.starts_with(&within))
             && (t.keys.is_empty()
-                || f.path.strip_prefix(&prefix).is_some_and(|rel| {
-                    t.keys
-                        .iter()
-                        .any(|k| rel == k || rel.starts_with(&format!("{k}.")))
-                }))
+                || f.path
+                    .strip_prefix(&prefix)
+                    .is_some_and(|rel| t.keys.iter().any(|k| key_is(rel, k))))
     });
     let node_only = t.keys.is_empty()
         && spec
@@ -133,8 +136,25 @@ fn decisive(resolved: &[Resolved]) -> (Standing, Vec<Inline>) {
     )
 }
 
+/// The targets of a reference as they stand in a procedure step: the clauses that decide it, and
+/// after them, where the document does not state them, that it does not.
+pub fn targets(resolved: &[Resolved]) -> Vec<Inline> {
+    if resolved.is_empty() {
+        return vec![Inline::text("no clause of this specification")];
+    }
+    let (standing, mut refs) = decisive(resolved);
+    match standing {
+        Standing::Stated => {}
+        Standing::NotApplicable => refs.push(Inline::text(" (not applicable)")),
+        Standing::NotStated => {
+            refs.push(Inline::text(" (which this specification does not state)"))
+        }
+    }
+    refs
+}
+
 /// Items joined as "a", "a and b", "a, b and c".
-fn list(items: impl Iterator<Item = Inline>) -> Vec<Inline> {
+pub fn list(items: impl Iterator<Item = Inline>) -> Vec<Inline> {
     let items: Vec<Inline> = items.collect();
     let mut out = Vec::new();
     let n = items.len();

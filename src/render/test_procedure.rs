@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 use super::model::{self, Block, Document, Inline, Kind};
 use super::sections::{self, Stated};
 use super::specification::{self, TestRow};
-use super::{control, writer_text};
+use super::{control, steps, writer_text};
 use crate::standard::{Blank, Clause, Part, catalog, parent_id};
 
 /// The 6.6 test methods that a clause-12 clause serves: those of the nearest clause (itself or an
@@ -94,6 +94,7 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
         ));
         out.push(specification::tests_table(tests, false));
     }
+    out.extend(steps::writer_procedures(stated, &c.id));
     out.extend(specification::project_parameters(stated, &c.id));
     out
 }
@@ -101,14 +102,18 @@ fn extra(stated: &Stated<'_>, tests: &[TestRow], c: &Clause) -> Vec<Block> {
 /// The tests the writer added, each with its procedure and the requirements it verifies.
 fn writer_tests(stated: &Stated<'_>, tests: &[TestRow]) -> model::Clause {
     let spec = stated.spec();
+    let rows: BTreeMap<&str, &TestRow> = tests
+        .iter()
+        .filter(|r| r.procedure.is_none())
+        .map(|r| (r.id.as_str(), r))
+        .collect();
     let children = spec
         .additions
         .tests
         .iter()
         .map(|t| {
-            let verifies = tests
-                .iter()
-                .find(|r| r.id == t.id && r.procedure.is_none())
+            let verifies = rows
+                .get(t.id.as_str())
                 .map(|r| r.verifies.clone())
                 .unwrap_or_default();
             let mut blocks = vec![Block::Writer {
