@@ -129,7 +129,34 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
         let mut assumption = None;
         let stated = range(spec, "5.3.2.2.1", "temperature range");
         let reference = quantity(spec, "5.3.2.2.1", "reference temperature");
-        if let (Some((r_f, r)), Some(op)) = (stated, operating_temperature(spec).first()) {
+        // A tolerance stated over a temperature condition (the qualified form) is budgeted over
+        // that range instead of the operating range of 5.6.4.4.
+        let condition = values(spec, "5.3.2", "scale factor").find_map(|f| {
+            f.qualifiers
+                .as_ref()
+                .and_then(|q| q.temperature_range())
+                .map(|r| (f, r))
+        });
+        let target = condition
+            .map(|(f, r)| {
+                (
+                    f,
+                    r,
+                    "the temperature condition of the tolerance",
+                    "5.3.2 temperature condition",
+                )
+            })
+            .or_else(|| {
+                operating_temperature(spec).first().map(|(f, r)| {
+                    (
+                        *f,
+                        *r,
+                        "the operating range",
+                        "5.6.4.4 operating temperature range",
+                    )
+                })
+            });
+        if let (Some((r_f, r)), Some(op)) = (stated, target) {
             let ref_si = reference.map_or(0.5 * (r.low.si() + r.high.si()), |(_, q)| q.si());
             let (dt_stated, _) = farthest(ref_si, r);
             let (dt_op, corner) = farthest(ref_si, op.1);
@@ -137,8 +164,9 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
                 value *= dt_op / dt_stated;
                 let unit = &r.low.unit;
                 text = format!(
-                    "temperature change {lim} over {r} {} scaled to the operating range {} {} at its corner {}: {lim} × {}/{} = {}",
+                    "temperature change {lim} over {r} {} scaled to {} {} {} at its corner {}: {lim} × {}/{} = {}",
                     cite(r_f),
+                    op.2,
                     op.1,
                     cite(op.0),
                     show_absolute(corner, unit),
@@ -147,7 +175,7 @@ pub fn scale_factor(spec: &Spec) -> Vec<Diagnostic> {
                     ppm(value),
                 );
                 from.push((r_f, "5.3.2.2.1 temperature range"));
-                from.push((op.0, "5.6.4.4 operating temperature range"));
+                from.push((op.0, op.3));
                 assumption = Some(format!(
                     "the scale factor changes linearly with temperature beyond {r}"
                 ));
@@ -224,7 +252,8 @@ fn operating_ramp(spec: &Spec) -> Option<(&Filled, &Range, &Filled, &Quantity, f
     .max_by(|a, b| a.4.total_cmp(&b.4))
 }
 
-/// 5.3.3.1.1 bias limit against DT·ΔT (5.3.3.1.2.b over the operating range of 5.6.4.4, about the
+/// 5.3.3.1.1 bias limit against DT·ΔT (5.3.3.1.2.b over the operating range of 5.6.4.4, or over the
+/// limit's own temperature condition where the qualified form states one, about the
 /// 5.3.2.2.1 reference temperature where one is stated, else about the range's middle, the reference
 /// that gives the smallest ΔT), Da·a (5.3.3.1.2.a) and the temperature ramp term DṪ·Ṫ (5.3.3.1.2.d
 /// at the steepest operating ramp, a 5.6.4.5 thermal shock level of the operating set). The gradient
@@ -236,9 +265,27 @@ pub fn bias(spec: &Spec) -> Vec<Diagnostic> {
     };
     let unit = &lim.unit;
     let mut terms = Vec::new();
+    // A bias limit stated over a temperature condition (the qualified form) is budgeted over that
+    // range, not over the whole operating range of 5.6.4.4.
+    let over = lim_f
+        .qualifiers
+        .as_ref()
+        .and_then(|q| q.temperature_range())
+        .map(|r| {
+            (
+                lim_f,
+                r,
+                "5.3.3.1.1 temperature condition of the bias limit",
+            )
+        });
+    let range_of = over.or_else(|| {
+        operating_temperature(spec)
+            .first()
+            .map(|(f, r)| (*f, *r, "5.6.4.4 operating temperature range"))
+    });
     if !excepted(spec, "5.3.3.1.2.b")
         && let Some((dt_f, dt)) = quantity(spec, "5.3.3.1.2.b", "temperature sensitivity")
-        && let Some((op_f, op)) = operating_temperature(spec).first().copied()
+        && let Some((op_f, op, op_label)) = range_of
     {
         let reference = quantity(spec, "5.3.2.2.1", "reference temperature");
         let (ref_si, ref_text, assumption) = match reference {
@@ -259,10 +306,10 @@ pub fn bias(spec: &Spec) -> Vec<Diagnostic> {
         let value = dt.si_difference() * delta;
         let t_unit = &op.low.unit;
         let corner_text = show_absolute(corner, t_unit);
-        let mut from = vec![
-            (dt_f, "5.3.3.1.2.b DT"),
-            (op_f, "5.6.4.4 operating temperature range"),
-        ];
+        let mut from = vec![(dt_f, "5.3.3.1.2.b DT")];
+        if !std::ptr::eq(op_f, lim_f) {
+            from.push((op_f, op_label));
+        }
         if let (Some((rf, _)), Some(_)) = (reference, assumption.as_ref()) {
             from.push((rf, "5.3.2.2.1 reference temperature"));
         }
