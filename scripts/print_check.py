@@ -32,7 +32,8 @@ import xml.etree.ElementTree as ET
 
 XHTML = "{http://www.w3.org/1999/xhtml}"
 MM = 72.0 / 25.4  # PDF points per millimetre
-SLACK = 0.75  # points: font boxes may touch the margin line
+SLACK = 3.0  # points: a superscript's glyph box may rise this far above its line
+INVISIBLE = "\u2061\u2062\u2063\u2064\u200b\u200c\u200d "
 OVERLAP = 0.25  # share of the smaller box two words may overlap before one is drawn over the other
 
 CHROMIUM_FLAGS = [
@@ -83,7 +84,9 @@ def pages_of(pdf):
     for page in root.iter(XHTML + "page"):
         words, lines = [], []
         for n, line in enumerate(page.iter(XHTML + "line")):
-            ws = [Word(w, n) for w in line.iter(XHTML + "word")]
+            # Invisible operators (function application, invisible times) have boxes but no ink.
+            ws = [Word(w, n) for w in line.iter(XHTML + "word")
+                  if (w.text or "").strip(INVISIBLE)]
             words.extend(ws)
             lines.append((" ".join(w.text for w in ws), float(line.get("yMin")),
                           float(line.get("yMax"))))
