@@ -431,15 +431,26 @@ fn write_parts(parts: &[SentencePart], values: &[(usize, Vec<Inline>)], out: &mu
                 None => out.push(Inline::text("(not stated)")),
             },
             SentencePart::Optional(group) => {
-                let any = group.iter().any(
-                    |g| matches!(g, SentencePart::Blank(i) if values.iter().any(|(j, _)| j == i)),
-                );
-                if any {
+                if any_filled(group, values) {
                     write_parts(group, values, out);
+                }
+            }
+            SentencePart::Alternative { parts, otherwise } => {
+                if any_filled(parts, values) {
+                    write_parts(parts, values, out);
+                } else {
+                    out.push(Inline::text(otherwise.clone()));
                 }
             }
         }
     }
+}
+
+/// Whether a part of a sentence has a filled blank.
+fn any_filled(parts: &[SentencePart], values: &[(usize, Vec<Inline>)]) -> bool {
+    parts
+        .iter()
+        .any(|g| matches!(g, SentencePart::Blank(i) if values.iter().any(|(j, _)| j == i)))
 }
 
 /// Adjacent text pieces as one.

@@ -178,7 +178,7 @@ impl Walk {
                     self.previous = s;
                     self.since.clear();
                 }
-                SentencePart::Optional(group) => {
+                SentencePart::Optional(group) | SentencePart::Alternative { parts: group, .. } => {
                     if let Some(s) = self.to(group, index) {
                         return Some(s);
                     }

@@ -499,6 +499,8 @@ fn default_summary(
 fn parse_sentence(text: &str, keys: &[&str]) -> Result<Sentence, String> {
     let mut outer: Vec<SentencePart> = Vec::new();
     let mut optional: Option<Vec<SentencePart>> = None;
+    // After a "|" inside [ … ]: the words printed when none of the part's blanks is filled.
+    let mut otherwise: Option<String> = None;
     let mut words = String::new();
     let mut chars = text.chars();
     let flush = |words: &mut String, to: &mut Vec<SentencePart>| {
@@ -508,8 +510,33 @@ fn parse_sentence(text: &str, keys: &[&str]) -> Result<Sentence, String> {
     };
     while let Some(ch) = chars.next() {
         let open = optional.is_some();
+        if let Some(alt) = otherwise.as_mut() {
+            match ch {
+                ']' => {
+                    let parts = optional.take().unwrap_or_default();
+                    outer.push(SentencePart::Alternative {
+                        parts,
+                        otherwise: otherwise.take().unwrap_or_default(),
+                    });
+                }
+                '[' | '{' | '}' | '|' => {
+                    return Err(format!(
+                        "\"{ch}\" after \"|\": the words without blanks are plain text"
+                    ));
+                }
+                c => alt.push(c),
+            }
+            continue;
+        }
         let to = optional.as_mut().unwrap_or(&mut outer);
         match ch {
+            '|' if open => {
+                flush(&mut words, to);
+                if !to.iter().any(|p| matches!(p, SentencePart::Blank(_))) {
+                    return Err("an optional part [ … | … ] names no blank".into());
+                }
+                otherwise = Some(String::new());
+            }
             '{' => {
                 flush(&mut words, to);
                 let key: String = chars.by_ref().take_while(|&c| c != '}').collect();
@@ -531,11 +558,11 @@ fn parse_sentence(text: &str, keys: &[&str]) -> Result<Sentence, String> {
                 }
                 outer.push(SentencePart::Optional(group));
             }
-            '[' | ']' | '}' => return Err(format!("unbalanced \"{ch}\"")),
+            '[' | ']' | '}' | '|' => return Err(format!("unbalanced \"{ch}\"")),
             c => words.push(c),
         }
     }
-    if optional.is_some() {
+    if optional.is_some() || otherwise.is_some() {
         return Err("an optional part [ … ] is not closed".into());
     }
     flush(&mut words, &mut outer);
@@ -1261,6 +1288,36 @@ mod sentence_tests {
                 SentencePart::Text(".".into()),
             ]
         );
+    }
+
+    #[test]
+    fn an_optional_part_may_say_what_holds_without_its_blanks() {
+        let cat = load_with("At most {rate}[ ({b.stat})| (no statistic)].")
+            .unwrap_or_else(|e| panic!("{e}"));
+        let s = cat.clause("5.1").and_then(|c| c.sentence.clone()).unwrap();
+        assert_eq!(
+            s.parts,
+            [
+                SentencePart::Text("At most ".into()),
+                SentencePart::Blank(0),
+                SentencePart::Alternative {
+                    parts: vec![
+                        SentencePart::Text(" (".into()),
+                        SentencePart::Blank(1),
+                        SentencePart::Text(")".into()),
+                    ],
+                    otherwise: " (no statistic)".into(),
+                },
+                SentencePart::Text(".".into()),
+            ]
+        );
+        for bad in [
+            "At most {rate}[ always| never].",
+            "At most {rate}[ {b.stat}| {rate}].",
+            "At most {rate}[ {b.stat}| x",
+        ] {
+            assert!(load_with(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

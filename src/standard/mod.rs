@@ -380,6 +380,14 @@ pub enum SentencePart {
     Blank(usize),
     /// Text and blanks left out when none of its blanks has a value (`[ … ]` in the data).
     Optional(Vec<SentencePart>),
+    /// Text and blanks printed when one of its blanks has a value, else the words that say what
+    /// holds without them (`[ … | … ]` in the data: "with no trend stated, …").
+    Alternative {
+        /// The part with blanks.
+        parts: Vec<SentencePart>,
+        /// The words printed instead when none of them is filled.
+        otherwise: String,
+    },
 }
 
 /// One row of Annex C.

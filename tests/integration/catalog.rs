@@ -745,7 +745,9 @@ fn every_sentence_names_each_blank_of_its_clause_once() {
         for p in parts {
             match p {
                 SentencePart::Blank(i) => counts[*i] += 1,
-                SentencePart::Optional(g) => count(g, counts),
+                SentencePart::Optional(g) | SentencePart::Alternative { parts: g, .. } => {
+                    count(g, counts)
+                }
                 SentencePart::Text(_) => {}
             }
         }

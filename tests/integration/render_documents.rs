@@ -804,3 +804,36 @@ fn clause_numbers_in_the_text_link_to_their_clause_and_no_link_dangles() {
         around(&r.proc_html, "standard operating equipment of")
     );
 }
+
+/// 5.3.3.1.1 a): with no trend stated, the bias limit holds between calibrations or over the life
+/// (IEEE Std 1431-2004, the note under 5.3.3.1.1 a)); the sentence says so instead of dropping it.
+#[test]
+fn a_bias_without_a_trend_says_what_the_limit_then_covers() {
+    let dir = tempfile::tempdir().unwrap();
+    let example = common::root().join("examples/tactical-mems-digital.yaml");
+    let text = std::fs::read_to_string(&example).unwrap();
+    let trend = "      trend:\n        limit: 0.5 (deg/h)/h\n        period: 12 h\n";
+    assert!(
+        text.contains(trend),
+        "the example states its trend as expected"
+    );
+    let without = dir.path().join("no-trend.yaml");
+    std::fs::write(&without, text.replace(trend, "")).unwrap();
+    let out = dir.path().join("out");
+    let r = render(&without, &out, &["--draft", "--format", "md"]);
+    let section = &clause_sections(&r.spec_md)["5.3.3.1.1"];
+    assert!(
+        section.contains(
+            "with no trend stated, this limit holds between calibrations and over the gyro's life. b)"
+        ),
+        "{section}"
+    );
+    assert!(!section.contains("trend shall not exceed"), "{section}");
+    let with = render(&example, &dir.path().join("with"), &["--format", "md"]);
+    let section = &clause_sections(&with.spec_md)["5.3.3.1.1"];
+    assert!(
+        section.contains("its trend shall not exceed 0.5 (°/h)/h over 12 h."),
+        "{section}"
+    );
+    assert!(!section.contains("no trend stated"), "{section}");
+}

@@ -170,7 +170,7 @@ clauses:
     role: requirement
     path: requirements.drift_rate.bias
     summary: Bias limit, with its long-term trend and its run-to-run repeatability.
-    sentence: "a) The bias shall stay within {sign}{limit}[; its trend shall not exceed {trend.limit} over {trend.period}]. b) From run to run the bias shall repeat within {repeatability.limit} ({repeatability.statistic})[, the runs being separated by: {repeatability.conditions}]."
+    sentence: "a) The bias shall stay within {sign}{limit}[; its trend shall not exceed {trend.limit} over {trend.period}|; with no trend stated, this limit holds between calibrations and over the gyro's life]. b) From run to run the bias shall repeat within {repeatability.limit} ({repeatability.statistic})[, the runs being separated by: {repeatability.conditions}]."
     blanks:
       - {key: limit, name: "bias", kind: value, units: [deg/h, deg/s, rad/s]}
       - {key: sign, name: "sign of the bias limit", kind: choice, choices: [plus-minus], open_choice: true}
