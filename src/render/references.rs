@@ -4,6 +4,7 @@
 //! see, and a target the specification does not state says so, never an empty or a parent clause.
 
 use super::model::{self, Inline, Ref};
+use super::sections::capital;
 use crate::spec::Spec;
 use crate::standard::{Clause, Reference, ReferenceTarget, ReferenceTo, catalog, parent_id};
 
@@ -259,14 +260,6 @@ fn first(s: &str, lower: bool) -> String {
     let mut c = s.chars();
     match c.next() {
         Some(f) => f.to_lowercase().chain(c).collect(),
-        None => String::new(),
-    }
-}
-
-fn capital(s: &str) -> String {
-    let mut c = s.chars();
-    match c.next() {
-        Some(f) => f.to_uppercase().chain(c).collect(),
         None => String::new(),
     }
 }

@@ -454,7 +454,7 @@ fn any_filled(parts: &[SentencePart], values: &[(usize, Vec<Inline>)]) -> bool {
 }
 
 /// Adjacent text pieces as one.
-fn merge(inlines: Vec<Inline>) -> Vec<Inline> {
+pub(super) fn merge(inlines: Vec<Inline>) -> Vec<Inline> {
     let mut out: Vec<Inline> = Vec::new();
     for i in inlines {
         match (out.last_mut(), i) {
@@ -465,7 +465,8 @@ fn merge(inlines: Vec<Inline>) -> Vec<Inline> {
     out
 }
 
-fn capital(s: &str) -> String {
+/// The text with its first letter capitalised.
+pub(super) fn capital(s: &str) -> String {
     let mut c = s.chars();
     match c.next() {
         Some(f) => f.to_uppercase().chain(c).collect(),

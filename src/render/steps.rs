@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use super::equation;
 use super::model::{self, Block, Inline, Row, Table};
 use super::references;
-use super::sections::Stated;
+use super::sections::{Stated, capital, merge};
 use super::test_procedure::serving_test;
 use crate::spec::Spec;
 use crate::standard::procedures::{
@@ -427,24 +427,4 @@ fn value(
         }
     }
     (!items.is_empty()).then(|| references::list(items.into_iter()))
-}
-
-/// Adjacent words as one.
-fn merge(inlines: Vec<Inline>) -> Vec<Inline> {
-    let mut out: Vec<Inline> = Vec::new();
-    for i in inlines {
-        match (out.last_mut(), i) {
-            (Some(Inline::Text(a)), Inline::Text(b)) => a.push_str(&b),
-            (_, other) => out.push(other),
-        }
-    }
-    out
-}
-
-fn capital(s: &str) -> String {
-    let mut c = s.chars();
-    match c.next() {
-        Some(f) => f.to_uppercase().chain(c).collect(),
-        None => String::new(),
-    }
 }
