@@ -429,17 +429,7 @@ pub fn equations(form: &ModelForm) -> Vec<Equation> {
     ];
     [main, inertial, drift, scale]
         .into_iter()
-        .map(|items| {
-            let row = Row(items);
-            let mut mathml = String::new();
-            row.mathml(&mut mathml);
-            let mut text = String::new();
-            row.text(&mut text);
-            Equation {
-                text: text.replace('\u{2061}', " "),
-                mathml,
-            }
-        })
+        .map(equation)
         .collect()
 }
 
